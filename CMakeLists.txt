@@ -1,0 +1,63 @@
+cmake_minimum_required(VERSION 3.20)
+project(rasp_dem LANGUAGES CXX)
+
+set(CMAKE_CXX_STANDARD 17)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
+if(NOT CMAKE_BUILD_TYPE)
+  set(CMAKE_BUILD_TYPE Release)
+endif()
+
+option(RASP_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
+if(RASP_SANITIZE)
+  add_compile_options(-fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=undefined)
+  add_link_options(-fsanitize=address,undefined)
+endif()
+
+find_package(PkgConfig REQUIRED)
+# Debian ships float and double Bullet side by side; mixing double headers with float libraries links
+# silently and returns garbage (../shared/reference/stack.md). bullet-float64 brings -DBT_USE_DOUBLE_PRECISION.
+pkg_check_modules(BULLET REQUIRED IMPORTED_TARGET bullet-float64)
+find_package(Eigen3 REQUIRED NO_MODULE)
+find_package(yaml-cpp REQUIRED)
+find_package(assimp REQUIRED)
+find_package(OpenMP REQUIRED)
+find_package(doctest REQUIRED)
+
+# Git version for summary.json
+execute_process(COMMAND git describe --always --dirty --tags
+  WORKING_DIRECTORY ${CMAKE_SOURCE_DIR} OUTPUT_VARIABLE RASP_GIT_VERSION
+  OUTPUT_STRIP_TRAILING_WHITESPACE ERROR_QUIET)
+if(NOT RASP_GIT_VERSION)
+  set(RASP_GIT_VERSION "unknown")
+endif()
+
+add_compile_options(-Wall -Wextra)
+
+file(GLOB CONTACT_MODEL_SOURCES CONFIGURE_DEPENDS ${CMAKE_SOURCE_DIR}/contact_models/*.cpp)
+file(GLOB SANDBOX_SOURCES CONFIGURE_DEPENDS ${CMAKE_SOURCE_DIR}/sandbox/*.cpp)
+list(REMOVE_ITEM SANDBOX_SOURCES ${CMAKE_SOURCE_DIR}/sandbox/main.cpp)
+
+add_library(rasp_core STATIC ${SANDBOX_SOURCES} ${CONTACT_MODEL_SOURCES})
+target_include_directories(rasp_core PUBLIC ${CMAKE_SOURCE_DIR})
+target_compile_definitions(rasp_core PUBLIC RASP_GIT_VERSION="${RASP_GIT_VERSION}"
+  RASP_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
+target_link_libraries(rasp_core PUBLIC Eigen3::Eigen yaml-cpp assimp::assimp PkgConfig::BULLET OpenMP::OpenMP_CXX)
+
+add_executable(sandbox sandbox/main.cpp)
+target_link_libraries(sandbox PRIVATE rasp_core)
+# The README calls build/sandbox
+set_target_properties(sandbox PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR})
+
+enable_testing()
+include(doctest)
+file(GLOB TEST_SOURCES CONFIGURE_DEPENDS ${CMAKE_SOURCE_DIR}/tests/*.cpp)
+add_executable(rasp_tests ${TEST_SOURCES})
+target_link_libraries(rasp_tests PRIVATE rasp_core doctest::doctest)
+doctest_discover_tests(rasp_tests WORKING_DIRECTORY ${CMAKE_SOURCE_DIR} ADD_LABELS 1)
+
+file(GLOB BENCH_SOURCES CONFIGURE_DEPENDS ${CMAKE_SOURCE_DIR}/bench/*.cpp)
+if(BENCH_SOURCES)
+  add_executable(rasp_bench ${BENCH_SOURCES})
+  target_link_libraries(rasp_bench PRIVATE rasp_core)
+endif()

@@ -1,0 +1,176 @@
+#pragma once
+// The validated scene: what a scene YAML file says, checked and in SI units, before any world exists.
+// scene_parse.cpp fills it from YAML (and from --set overrides); world_build.cpp turns it into a World.
+// Nothing here has a silent physics default: fields marked "required" must be in the file.
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "sandbox/types.h"
+
+namespace rasp {
+
+/// One material. SI units. All required.
+struct MaterialDef {
+    std::string name;
+    double youngsModulus = 0;  ///< E [Pa]
+    double poissonRatio = 0;   ///< ν [-], in (-1, 0.5)
+    double density = 0;        ///< ρ [kg/m³]
+};
+
+/// Interaction parameters of one material pair (particle–particle or particle–tool, as in the study's
+/// Table 1). All required.
+struct PairDef {
+    std::string materialA, materialB;
+    double restitution = 0;      ///< e [-] in (0, 1], drop-test definition v'/v
+    double friction = 0;         ///< μ [-] ≥ 0, |F_t| ≤ μ |F_n|
+    double rollingFriction = 0;  ///< μ_r [-] ≥ 0, |M_r| ≤ μ_r R* |F_n| (EPSD2)
+};
+
+/// Radius distribution of generated particles [m].
+struct RadiusDist {
+    enum class Kind { Constant, Uniform, Normal } kind = Kind::Constant;
+    double value = 0;          ///< Constant: radius [m]
+    double min = 0, max = 0;   ///< Uniform bounds; Normal truncation bounds [m]
+    double mean = 0, std = 0;  ///< Normal [m]
+};
+
+/// One explicitly placed sphere.
+struct ParticleEntry {
+    Vec3 position = Vec3::Zero();  ///< [m]
+    Vec3 velocity = Vec3::Zero();  ///< [m/s] (optional, default 0)
+    Vec3 omega = Vec3::Zero();     ///< [rad/s] (optional, default 0)
+    double radius = 0;             ///< [m], required, > 0
+};
+
+/// A group of particles: an explicit list, a random fill of a box, or a CSV file with the
+/// particles_final.csv columns (id,x,y,z,vx,vy,vz,wx,wy,wz,radius).
+struct ParticleGroupDef {
+    enum class Kind { List, Fill, File } kind = Kind::List;
+    std::string material;                 ///< required
+    std::vector<ParticleEntry> entries;   ///< List
+    // Fill: random sequential addition of non-overlapping spheres in a box
+    Vec3 boxMin = Vec3::Zero(), boxMax = Vec3::Zero();  ///< [m]
+    int count = 0;                     ///< number of spheres (either count or packingFraction)
+    double packingFraction = 0;        ///< target solid fraction in (0, 0.6]
+    RadiusDist radius;
+    uint64_t seed = 0;                 ///< required for Fill
+    Vec3 velocity = Vec3::Zero();      ///< initial velocity of every generated sphere [m/s]
+    std::string file;                  ///< File: path, resolved relative to the scene file
+};
+
+/// A rigid clump of glued spheres (e.g. the inclined-plane sled with three particles).
+struct ClumpSphere {
+    Vec3 offset = Vec3::Zero();  ///< centre relative to the clump reference point, body frame [m]
+    double radius = 0;           ///< [m]
+};
+struct ClumpDef {
+    std::string name;
+    std::string material;
+    std::vector<ClumpSphere> spheres;
+    Vec3 position = Vec3::Zero();          ///< clump reference point, world [m]
+    Vec3 velocity = Vec3::Zero();          ///< [m/s]
+    /// Total mass [kg] (e.g. the sled plate plus its glued spheres). Default: sum of the sphere masses
+    /// from the material density. The inertia tensor of the spheres is scaled by the same factor.
+    std::optional<double> mass;
+};
+
+/// Prescribed rotation: about the axis through `center` (world, at t=0; moves with the translation).
+struct RotationDef {
+    bool enabled = false;
+    Vec3 axis = Vec3::UnitZ();     ///< unit vector, world; positive rpm = right-handed about it
+    Vec3 center = Vec3::Zero();    ///< point on the axis at t = 0 [m]
+    double rpm = 0;                ///< [rev/min]
+    double start = 0;              ///< [s]
+    double stop = 1e300;           ///< [s]
+    double maxAngleDeg = 1e300;    ///< stop after this rotation angle [deg]
+};
+/// Prescribed translation at constant velocity.
+struct TranslationDef {
+    bool enabled = false;
+    Vec3 velocity = Vec3::Zero();  ///< [m/s]
+    double start = 0;              ///< [s]
+    double stop = 1e300;           ///< [s]
+    double maxTravel = 1e300;      ///< stop after this distance [m]
+};
+
+struct ToolDef {
+    std::string name;
+    std::string material;
+    enum class Shape { Plane, Box, Cylinder, Mesh } shape = Shape::Plane;
+    // Plane: infinite, through the tool origin, normal = local +z mapped by the initial orientation
+    Vec3 planeNormal = Vec3::UnitZ();  ///< Plane: outward normal (world, at t=0)
+    Vec3 boxSize = Vec3::Zero();       ///< Box: full edge lengths [m], centred on the tool origin
+    double cylinderRadius = 0;         ///< Cylinder: [m], axis = local z, centred on the origin
+    double cylinderHeight = 0;         ///< [m]
+    int cylinderSegments = 64;         ///< facets around
+    std::string meshFile;              ///< Mesh: STL/OBJ/PLY path resolved relative to the scene
+    double meshScale = 1.0;            ///< Mesh: file units → m (units: mm gives 1e-3)
+    Vec3 position = Vec3::Zero();      ///< tool origin, world at t=0 [m]
+    Vec3 orientationAxis = Vec3::UnitZ();  ///< initial orientation as axis-angle
+    double orientationAngleDeg = 0;        ///< [deg]
+    RotationDef rotation;
+    TranslationDef translation;
+};
+
+struct TimeDef {
+    double dt = 0;                      ///< [s], required
+    double duration = 0;                ///< simulated time [s], required
+    std::optional<double> impactSpeed;  ///< characteristic impact speed for the Hertz-time check [m/s]
+    double maxRayleighFraction = 0.3;   ///< dt ≤ this · Δt_Rayleigh
+    int minStepsPerContact = 50;        ///< t_c / dt ≥ this
+};
+
+/// Settling after generation: run with gravity until the kinetic energy per particle is below a
+/// threshold, then start the scene clock at zero.
+struct SettleDef {
+    bool enabled = false;
+    double kineticEnergyPerParticle = 0;  ///< [J] threshold, required when enabled
+    double maxTime = 0;                   ///< [s] give up (error) after this
+    double checkInterval = 1e-3;          ///< [s]
+};
+
+struct OutputDef {
+    double vtkInterval = 0;         ///< [s]; 0 = only the final state
+    double loadInterval = 0;        ///< [s] tool_loads.csv rows; 0 = every vtk output
+    double restartInterval = 0;     ///< [s]; 0 = only at the end
+    double progressInterval = 2.0;  ///< wall seconds between progress lines
+};
+
+/// A virtual calibration experiment measured during the run, reported in summary.json.
+struct ExperimentDef {
+    enum class Kind { None, DropTest, InclinedPlane } kind = Kind::None;
+    // DropTest: restitution of the first bounce of particle `particle` on tool `tool`
+    int particle = 0;
+    std::string tool;
+    // InclinedPlane: clump `clump` on tool `tool` that tilts; incipient motion when the clump slid
+    // `slipDistance` relative to the plate
+    std::string clump;
+    double slipDistance = 0;   ///< [m]
+};
+
+struct Scene {
+    std::string file;           ///< path of the scene file (for messages and relative paths)
+    std::string name;
+    std::string contactModel;   ///< registry name, e.g. "hertz_mindlin_epsd2" (required)
+    Vec3 gravity = Vec3::Zero();///< [m/s²], required
+    std::vector<MaterialDef> materials;
+    std::vector<PairDef> pairs;
+    std::vector<ParticleGroupDef> particles;
+    std::vector<ClumpDef> clumps;
+    std::vector<ToolDef> tools;
+    TimeDef time;
+    SettleDef settle;
+    OutputDef output;
+    ExperimentDef experiment;
+    int threads = 0;            ///< OpenMP threads; 0 = all cores
+};
+
+/// Parse and validate a scene file. `overrides` are "key.path=value" strings from --set, applied to the
+/// YAML tree before validation (a missing intermediate key is created; a value is parsed as YAML).
+/// Throws InputError naming file, line, key path, expected and found.
+Scene loadScene(const std::string& path, const std::vector<std::string>& overrides = {});
+Scene parseSceneString(const std::string& yamlText, const std::string& fileNameForMessages,
+                       const std::vector<std::string>& overrides = {});
+
+}  // namespace rasp

@@ -99,7 +99,7 @@ struct ToolDef {
     std::string material;
     enum class Shape { Plane, Box, Cylinder, Mesh } shape = Shape::Plane;
     // Plane: infinite, through the tool origin, normal = local +z mapped by the initial orientation
-    Vec3 planeNormal = Vec3::UnitZ();  ///< Plane: outward normal (world, at t=0)
+    Vec3 planeNormal = Vec3::UnitZ();  ///< Plane: outward normal in the tool frame (orientation turns it)
     Vec3 boxSize = Vec3::Zero();       ///< Box: full edge lengths [m], centred on the tool origin
     double cylinderRadius = 0;         ///< Cylinder: [m], axis = local z, centred on the origin
     double cylinderHeight = 0;         ///< [m]

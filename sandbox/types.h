@@ -21,3 +21,9 @@ struct Aabb {
 };
 
 }  // namespace rasp
+
+namespace rasp {
+/// Loops over fewer items than this run on one thread: an OpenMP region costs microseconds (more when
+/// the other core is busy), which dominates a step of a few particles.
+constexpr int kParallelMin = 2048;
+}  // namespace rasp

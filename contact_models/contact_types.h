@@ -1,0 +1,46 @@
+#pragma once
+// The data a contact kernel sees and returns. Kernels are stateless functions: geometry and the
+// per-contact history in, forces out. The host (sandbox/) owns the history storage and decides which
+// pairs touch; kernels never see Bullet, particles arrays or I/O.
+#include "sandbox/types.h"
+
+namespace rasp {
+
+/// Per material pair, derived once from the materials and the pair's interaction entry.
+/// Formulas: ../shared/reference/physics.md §1 (as in LIGGGHTS `hertz tangential history`).
+struct PairCoeffs {
+    double eStar = 0;           ///< E* = 1/[(1−ν_i²)/E_i + (1−ν_j²)/E_j] [Pa]
+    double gStar = 0;           ///< G* = 1/[2(2−ν_i)(1+ν_i)/E_i + 2(2−ν_j)(1+ν_j)/E_j] [Pa]
+    double beta = 0;            ///< β = ln e / sqrt(ln² e + π²) [-] (≤ 0)
+    double friction = 0;        ///< μ [-]
+    double rollingFriction = 0; ///< μ_r [-]
+};
+
+/// Geometry and kinematics of one contact, i against j (j may be a tool). Normal points from j to i.
+struct ContactGeometry {
+    Vec3 normal;      ///< unit, from j towards i
+    double overlap;   ///< δ > 0 [m]
+    double rEff;      ///< R* [m] (r_i for a wall)
+    double mEff;      ///< m* [kg] (m_i for a wall)
+    double leverI;    ///< c_i: distance from i's centre to the contact point [m]
+    double leverJ;    ///< c_j [m] (0 for a tool; the host computes tool moments from the point)
+    Vec3 vRel;        ///< velocity of i's material point minus j's at the contact point [m/s]
+    Vec3 omegaRel;    ///< ω_i − ω_j [rad/s]
+};
+
+/// Per-contact history owned by the host; a kernel reads and updates it. Zero when a contact opens.
+struct ContactHistory {
+    Vec3 shear = Vec3::Zero();   ///< tangential spring displacement s [m]
+    Vec3 rolling = Vec3::Zero(); ///< EPSD2 rolling spring moment M_r [N·m]
+};
+
+/// Forces of one contact. The host applies force to i and −force to j.
+struct ContactForce {
+    Vec3 force;    ///< total force on i [N]
+    Vec3 torqueI;  ///< torque on i about its centre [N·m]
+    Vec3 torqueJ;  ///< torque on j about its centre, using leverJ [N·m]
+    Vec3 coupleJ;  ///< the pure couple on j (rolling resistance) for hosts that take moments elsewhere
+    double normalForce;  ///< signed normal force magnitude (negative = attraction near separation) [N]
+};
+
+}  // namespace rasp

@@ -1,0 +1,77 @@
+// sandbox: the rasp-dem command line.
+#include <cstdio>
+#include <cstring>
+#include <exception>
+#include <string>
+
+#include "sandbox/bullet_settings.h"
+#include "sandbox/errors.h"
+#include "sandbox/run_command.h"
+
+namespace {
+const char* kUsage =
+    "usage: sandbox run SCENE.yaml -o OUT [--set key.path=value]... [--resume] [--quiet]\n"
+    "       sandbox version\n"
+    "\n"
+    "run      run a scene; writes summary.json, particles_final.csv, VTK series (particles.pvd,\n"
+    "         tool_NAME.pvd), tool_loads.csv and restart files into OUT\n"
+    "--set    override any scene key, e.g. --set time.duration=0.1 --set tools.0.motion.rotation.rpm=1000\n"
+    "--resume continue from the newest restart file in OUT/restart (same scene and --set options)\n";
+
+int usage(const char* why) {
+    if (why) std::fprintf(stderr, "sandbox: %s\n\n", why);
+    std::fputs(kUsage, stderr);
+    return 2;
+}
+}  // namespace
+
+int main(int argc, char** argv) {
+    if (argc < 2) return usage(nullptr);
+    const std::string cmd = argv[1];
+    try {
+        std::string why;
+        if (!rasp::bulletPrecisionSelfCheck(&why)) {
+            std::fprintf(stderr, "sandbox: Bullet precision self-check failed: %s\n", why.c_str());
+            return 3;
+        }
+        if (cmd == "version") {
+            std::printf("rasp-dem %s\n", RASP_GIT_VERSION);
+            return 0;
+        }
+        if (cmd == "run") {
+            rasp::RunOptions o;
+            for (int a = 2; a < argc; ++a) {
+                const std::string s = argv[a];
+                if (s == "-o" || s == "--out") {
+                    if (++a >= argc) return usage("-o needs a directory");
+                    o.outDir = argv[a];
+                } else if (s == "--set") {
+                    if (++a >= argc) return usage("--set needs key.path=value");
+                    o.overrides.push_back(argv[a]);
+                } else if (s.rfind("--set=", 0) == 0) {
+                    o.overrides.push_back(s.substr(6));
+                } else if (s == "--resume") {
+                    o.resume = true;
+                } else if (s == "--quiet") {
+                    o.quiet = true;
+                } else if (!s.empty() && s[0] == '-') {
+                    return usage(("unknown option '" + s + "'").c_str());
+                } else if (o.scenePath.empty()) {
+                    o.scenePath = s;
+                } else {
+                    return usage(("unexpected argument '" + s + "'").c_str());
+                }
+            }
+            if (o.scenePath.empty()) return usage("run needs a scene file");
+            if (o.outDir.empty()) return usage("run needs -o OUT");
+            return rasp::runScene(o);
+        }
+        return usage(("unknown command '" + cmd + "'").c_str());
+    } catch (const rasp::InputError& e) {
+        std::fprintf(stderr, "error: %s\n", e.what());
+        return 2;
+    } catch (const std::exception& e) {
+        std::fprintf(stderr, "error: %s\n", e.what());
+        return 1;
+    }
+}

@@ -1,0 +1,126 @@
+#include "sandbox/neighbor_list.h"
+
+#include <algorithm>
+#include <cmath>
+#include <cstdint>
+
+namespace rasp {
+
+bool NeighborList::needsRebuild(const std::vector<Vec3>& x) const {
+    if (xAtBuild.size() != x.size()) return true;
+    const double lim2 = 0.25 * skin_ * skin_;
+    const size_t n = x.size();
+    int flag = 0;
+#pragma omp parallel for reduction(| : flag) schedule(static) if (n >= size_t(kParallelMin))
+    for (size_t i = 0; i < n; ++i) {
+        if ((x[i] - xAtBuild[i]).squaredNorm() > lim2) flag |= 1;
+    }
+    return flag != 0;
+}
+
+namespace {
+inline uint64_t cellHash(int64_t ix, int64_t iy, int64_t iz) {
+    // Large primes (Teschner et al. 2003, "Optimized spatial hashing for collision detection").
+    return uint64_t(ix) * 73856093ULL ^ uint64_t(iy) * 19349663ULL ^ uint64_t(iz) * 83492791ULL;
+}
+}  // namespace
+
+void NeighborList::build(const std::vector<Vec3>& x, const std::vector<double>& radius,
+                         const std::vector<int32_t>& clump) {
+    const int n = int(x.size());
+    double rMax = 0;
+    for (double r : radius) rMax = std::max(rMax, r);
+    const double cell = 2.0 * rMax + skin_;
+    const double inv = 1.0 / cell;
+
+    // Bucket particles by hashed cell (counting sort); hash collisions only add candidates, and a
+    // candidate is accepted only if its true cell is the one being visited, so no pair is seen twice.
+    size_t nBuckets = 1;
+    while (nBuckets < size_t(2 * n + 1)) nBuckets <<= 1;
+    std::vector<int64_t> cx(n), cy(n), cz(n);
+    std::vector<uint32_t> bucketOf(n);
+    std::vector<int> bucketStart(nBuckets + 1, 0);
+    for (int i = 0; i < n; ++i) {
+        cx[i] = int64_t(std::floor(x[i].x() * inv));
+        cy[i] = int64_t(std::floor(x[i].y() * inv));
+        cz[i] = int64_t(std::floor(x[i].z() * inv));
+        bucketOf[i] = uint32_t(cellHash(cx[i], cy[i], cz[i]) & (nBuckets - 1));
+        bucketStart[bucketOf[i] + 1]++;
+    }
+    for (size_t b = 0; b < nBuckets; ++b) bucketStart[b + 1] += bucketStart[b];
+    std::vector<int> bucketItems(n);
+    {
+        std::vector<int> fill(bucketStart.begin(), bucketStart.end() - 1);
+        for (int i = 0; i < n; ++i) bucketItems[fill[bucketOf[i]]++] = i;  // ascending i per bucket
+    }
+
+    // Candidate rows in parallel, each row sorted; then concatenated in i order.
+    std::vector<std::vector<int>> rows(n);
+#pragma omp parallel if (n >= size_t(kParallelMin))
+    {
+        std::vector<int> row;
+#pragma omp for schedule(dynamic, 256)
+        for (int i = 0; i < n; ++i) {
+            row.clear();
+            for (int dz = -1; dz <= 1; ++dz)
+                for (int dy = -1; dy <= 1; ++dy)
+                    for (int dx = -1; dx <= 1; ++dx) {
+                        const int64_t ax = cx[i] + dx, ay = cy[i] + dy, az = cz[i] + dz;
+                        const uint32_t b = uint32_t(cellHash(ax, ay, az) & (nBuckets - 1));
+                        for (int k = bucketStart[b]; k < bucketStart[b + 1]; ++k) {
+                            const int j = bucketItems[k];
+                            if (j <= i || cx[j] != ax || cy[j] != ay || cz[j] != az) continue;
+                            if (clump[i] >= 0 && clump[i] == clump[j]) continue;
+                            const double cut = radius[i] + radius[j] + skin_;
+                            if ((x[i] - x[j]).squaredNorm() < cut * cut) row.push_back(j);
+                        }
+                    }
+            std::sort(row.begin(), row.end());
+            rows[i] = row;
+        }
+    }
+
+    std::vector<int> newStart(n + 1, 0);
+    for (int i = 0; i < n; ++i) newStart[i + 1] = newStart[i] + int(rows[i].size());
+    std::vector<int> newPartner(newStart[n]);
+    std::vector<ContactHistory> newHistory(newStart[n]);
+    std::vector<char> newTouching(newStart[n], 0);
+    const bool haveOld = rowStart.size() == size_t(n + 1);
+#pragma omp parallel for schedule(static) if (n >= size_t(kParallelMin))
+    for (int i = 0; i < n; ++i) {
+        std::copy(rows[i].begin(), rows[i].end(), newPartner.begin() + newStart[i]);
+        if (!haveOld) continue;
+        // Carry history over: both rows are sorted, merge them.
+        int ko = rowStart[i];
+        const int koEnd = rowStart[i + 1];
+        for (int k = newStart[i]; k < newStart[i + 1]; ++k) {
+            while (ko < koEnd && partner[ko] < newPartner[k]) ++ko;
+            if (ko < koEnd && partner[ko] == newPartner[k] && touching[ko]) {
+                newHistory[k] = history[ko];
+                newTouching[k] = 1;
+            }
+        }
+    }
+    rowStart.swap(newStart);
+    partner.swap(newPartner);
+    history.swap(newHistory);
+    touching.swap(newTouching);
+
+    // Reverse index (counting sort by partner, entries ascending).
+    const int m = int(partner.size());
+    revStart.assign(n + 1, 0);
+    entryOwner.resize(m);
+    for (int i = 0; i < n; ++i)
+        for (int k = rowStart[i]; k < rowStart[i + 1]; ++k) entryOwner[k] = i;
+    for (int k = 0; k < m; ++k) revStart[partner[k] + 1]++;
+    for (int j = 0; j < n; ++j) revStart[j + 1] += revStart[j];
+    revEntry.resize(m);
+    {
+        std::vector<int> fill(revStart.begin(), revStart.end() - 1);
+        for (int k = 0; k < m; ++k) revEntry[fill[partner[k]]++] = k;
+    }
+    xAtBuild = x;
+    ++builds;
+}
+
+}  // namespace rasp

@@ -1,0 +1,406 @@
+#include "sandbox/run_command.h"
+
+#include <omp.h>
+
+#include <algorithm>
+#include <atomic>
+#include <cstring>
+#include <chrono>
+#include <cmath>
+#include <csignal>
+#include <cstdio>
+#include <dirent.h>
+#include <fstream>
+#include <sstream>
+#include <sys/resource.h>
+#include <unistd.h>
+
+#include "sandbox/atomic_file.h"
+#include "sandbox/errors.h"
+#include "sandbox/experiments.h"
+#include "sandbox/json_writer.h"
+#include "sandbox/mesh_collider.h"
+#include "sandbox/simulation.h"
+#include "sandbox/timestep_check.h"
+#include "sandbox/vtk_writer.h"
+
+namespace rasp {
+
+namespace {
+std::atomic<int> gStopSignal{0};
+void onSignal(int sig) { gStopSignal = sig; }
+
+std::string fmt(const char* f, double v) {
+    char b[64];
+    std::snprintf(b, sizeof b, f, v);
+    return b;
+}
+
+std::string hms(double s) {
+    if (!std::isfinite(s) || s < 0) return "--:--:--";
+    const long t = long(s + 0.5);
+    char b[32];
+    std::snprintf(b, sizeof b, "%ld:%02ld:%02ld", t / 3600, (t / 60) % 60, t % 60);
+    return b;
+}
+
+std::string stepName(long long step) {
+    char b[32];
+    std::snprintf(b, sizeof b, "%09lld", step);
+    return b;
+}
+
+/// Steps between outputs for an interval in seconds (0 → never, only at the end).
+long long everySteps(double interval, double dt) {
+    return interval > 0 ? std::max(1LL, std::llround(interval / dt)) : 0;
+}
+
+std::string latestRestart(const std::string& dir) {
+    std::string best;
+    if (DIR* d = opendir(dir.c_str())) {
+        while (dirent* e = readdir(d)) {
+            const std::string n = e->d_name;
+            if (n.rfind("restart_", 0) == 0 && n.size() > 12 && n.substr(n.size() - 4) == ".bin" && n > best) best = n;
+        }
+        closedir(d);
+    }
+    return best.empty() ? "" : dir + "/" + best;
+}
+
+long peakRssMiB() {
+    rusage u{};
+    getrusage(RUSAGE_SELF, &u);
+    return u.ru_maxrss / 1024;
+}
+
+/// Everything the run writes besides the simulation state.
+class Outputs {
+public:
+    Outputs(const Simulation& sim, const RunOptions& opt) : sim_(sim), out_(opt.outDir) {
+        const World& w = sim.world();
+        vtkEvery_ = everySteps(sim.scene().output.vtkInterval, w.dt);
+        loadEvery_ = sim.scene().output.loadInterval > 0 ? everySteps(sim.scene().output.loadInterval, w.dt) : vtkEvery_;
+        restartEvery_ = everySteps(sim.scene().output.restartInterval, w.dt);
+        ensureDirectory(out_);
+        ensureDirectory(out_ + "/vtk");
+        ensureDirectory(out_ + "/restart");
+        sum_.assign(w.tools.size(), {Vec3::Zero(), Vec3::Zero()});
+        particlesPvd_ = std::make_unique<PvdCollection>(out_ + "/particles.pvd");
+        for (const Tool& t : w.tools) toolPvd_.emplace_back(out_ + "/tool_" + t.def.name + ".pvd");
+    }
+
+    void start(bool resume, double t) {
+        const std::string header = "time,tool,fx,fy,fz,tx,ty,tz,samples";
+        if (resume) {
+            // Keep what was written up to the restart point, drop rows a later (lost) part of the run wrote.
+            *particlesPvd_ = PvdCollection::load(out_ + "/particles.pvd");
+            particlesPvd_->dropAfter(t);
+            for (auto& p : toolPvd_) { p = PvdCollection::load(p.path()); p.dropAfter(t); }
+            truncateLoads(t);
+        }
+        loads_.open(out_ + "/tool_loads.csv", header, !resume);
+    }
+
+    void afterStep(bool force) {
+        const World& w = sim_.world();
+        for (size_t t = 0; t < w.tools.size(); ++t) {
+            sum_[t].first += w.tools[t].force;
+            sum_[t].second += w.tools[t].torque;
+        }
+        ++samples_;
+        if ((loadEvery_ && w.step % loadEvery_ == 0) || force) writeLoads();
+        if ((vtkEvery_ && w.step % vtkEvery_ == 0) || force) writeVtk();
+    }
+
+    bool restartDue(long long step) const { return restartEvery_ && step % restartEvery_ == 0; }
+
+    std::string saveState() const {
+        std::string b(reinterpret_cast<const char*>(&samples_), sizeof samples_);
+        for (const auto& s : sum_) b.append(reinterpret_cast<const char*>(&s), sizeof s);
+        return b;
+    }
+    void loadState(const std::string& b) {
+        if (b.size() != sizeof samples_ + sum_.size() * sizeof(sum_[0]))
+            throw InputError("restart file: output state does not match the scene's tools");
+        std::memcpy(&samples_, b.data(), sizeof samples_);
+        std::memcpy(static_cast<void*>(sum_.data()), b.data() + sizeof samples_, sum_.size() * sizeof(sum_[0]));
+    }
+
+    void writeFinalCsv() const {
+        const World& w = sim_.world();
+        std::string s = "id,x,y,z,vx,vy,vz,wx,wy,wz,radius\n";
+        s.reserve(w.size() * 200);
+        char line[512];
+        for (size_t i = 0; i < w.size(); ++i) {
+            std::snprintf(line, sizeof line, "%zu,%.17g,%.17g,%.17g,%.17g,%.17g,%.17g,%.17g,%.17g,%.17g,%.17g\n", i,
+                          w.x[i].x(), w.x[i].y(), w.x[i].z(), w.v[i].x(), w.v[i].y(), w.v[i].z(), w.omega[i].x(),
+                          w.omega[i].y(), w.omega[i].z(), w.radius[i]);
+            s += line;
+        }
+        writeFileAtomic(out_ + "/particles_final.csv", s);
+    }
+
+private:
+    void writeLoads() {
+        const World& w = sim_.world();
+        if (samples_ == 0) return;
+        char line[512];
+        for (size_t t = 0; t < w.tools.size(); ++t) {
+            // Mean over the steps since the last row: what a load cell with that bandwidth reads.
+            const Vec3 f = sum_[t].first / double(samples_), m = sum_[t].second / double(samples_);
+            std::snprintf(line, sizeof line, "%.9g,%s,%.9g,%.9g,%.9g,%.9g,%.9g,%.9g,%lld", w.time,
+                          w.tools[t].def.name.c_str(), f.x(), f.y(), f.z(), m.x(), m.y(), m.z(), samples_);
+            loads_.appendLine(line);
+            sum_[t] = {Vec3::Zero(), Vec3::Zero()};
+        }
+        samples_ = 0;
+    }
+
+    void writeVtk() {
+        const World& w = sim_.world();
+        if (w.step == lastVtkStep_) return;
+        lastVtkStep_ = w.step;
+        const std::string tag = stepName(w.step);
+        ParticleSnapshot p;
+        p.position = w.x;
+        p.velocity = w.v;
+        p.angularVelocity = w.omega;
+        p.radius = w.radius;
+        p.id.resize(w.size());
+        for (size_t i = 0; i < w.size(); ++i) p.id[i] = int64_t(i);
+        std::vector<double> mat(w.material.begin(), w.material.end()), clump(w.clump.begin(), w.clump.end());
+        p.extraScalars = {{"material", mat}, {"clump", clump}};
+        p.time = w.time;
+        const std::string pf = "vtk/particles_" + tag + ".vtp";
+        writeParticlesVtp(out_ + "/" + pf, p);
+        particlesPvd_->add(w.time, pf);
+        particlesPvd_->write();
+        for (size_t t = 0; t < w.tools.size(); ++t) {
+            const Tool& tool = w.tools[t];
+            MeshSnapshot m;
+            if (tool.collider) {
+                for (const Vec3& v : tool.collider->mesh().vertices) m.vertices.push_back(tool.pose.rotation * v + tool.pose.origin);
+                m.triangles = tool.collider->mesh().triangles;
+            } else {
+                // An infinite plane is drawn as a square patch around the particles.
+                const double half = planePatchHalfSize();
+                const Vec3 a = tool.pose.rotation * (tool.planeNormalLocal.unitOrthogonal());
+                const Vec3 n = tool.pose.rotation * tool.planeNormalLocal;
+                const Vec3 b = n.cross(a);
+                for (int c = 0; c < 4; ++c)
+                    m.vertices.push_back(tool.pose.origin + half * (((c & 1) ? 1.0 : -1.0) * a + ((c & 2) ? 1.0 : -1.0) * b));
+                m.triangles = {{0, 1, 3}, {0, 3, 2}};
+            }
+            m.velocity = rigidSurfaceVelocity(m.vertices, tool.pose.velocity, tool.pose.omega, tool.pose.axisPoint);
+            m.time = w.time;
+            const std::string tf = "vtk/tool_" + tool.def.name + "_" + tag + ".vtp";
+            writeMeshVtp(out_ + "/" + tf, m);
+            toolPvd_[t].add(w.time, tf);
+            toolPvd_[t].write();
+        }
+    }
+
+    double planePatchHalfSize() const {
+        const World& w = sim_.world();
+        Aabb b;
+        for (const Vec3& x : w.x) b.extend(x);
+        return b.valid() ? std::max(0.6 * (b.hi - b.lo).maxCoeff(), 10 * w.maxRadius()) : 0.05;
+    }
+
+    void truncateLoads(double t) {
+        const std::string path = out_ + "/tool_loads.csv";
+        std::ifstream in(path);
+        if (!in) return;
+        std::string line, kept;
+        bool first = true;
+        while (std::getline(in, line)) {
+            if (first) { kept += line + "\n"; first = false; continue; }
+            if (line.empty()) continue;
+            if (std::strtod(line.c_str(), nullptr) <= t * (1 + 1e-12)) kept += line + "\n";
+        }
+        writeFileAtomic(path, kept);
+    }
+
+    const Simulation& sim_;
+    std::string out_;
+    long long vtkEvery_ = 0, loadEvery_ = 0, restartEvery_ = 0;
+    long long samples_ = 0;
+    long long lastVtkStep_ = -1;
+    std::vector<std::pair<Vec3, Vec3>> sum_;
+    std::unique_ptr<PvdCollection> particlesPvd_;
+    std::vector<PvdCollection> toolPvd_;
+    LineAppender loads_;
+};
+
+std::string joinBlob(const std::vector<std::string>& parts) {
+    std::string b;
+    for (const auto& p : parts) {
+        const uint64_t n = p.size();
+        b.append(reinterpret_cast<const char*>(&n), sizeof n);
+        b += p;
+    }
+    return b;
+}
+std::vector<std::string> splitBlob(const std::string& b) {
+    std::vector<std::string> out;
+    size_t pos = 0;
+    while (pos + 8 <= b.size()) {
+        uint64_t n = 0;
+        std::memcpy(&n, b.data() + pos, 8);
+        pos += 8;
+        if (pos + n > b.size()) throw InputError("restart file: observer state is corrupt");
+        out.push_back(b.substr(pos, n));
+        pos += n;
+    }
+    return out;
+}
+}  // namespace
+
+int runScene(const RunOptions& opt) {
+    const auto wall0 = std::chrono::steady_clock::now();
+    const Scene scene = loadScene(opt.scenePath, opt.overrides);
+    Simulation sim(scene);
+    World& w = sim.world();
+    Outputs out(sim, opt);
+    std::unique_ptr<Experiment> exp = makeExperiment(sim);
+    const std::string restartDir = opt.outDir + "/restart";
+
+    std::string resumeCmd = "build/sandbox run " + opt.scenePath + " -o " + opt.outDir;
+    for (const auto& o : opt.overrides) resumeCmd += " --set " + o;
+    resumeCmd += " --resume";
+
+    double settleTime = 0;
+    long long resumedFrom = -1;
+    if (opt.resume) {
+        const std::string r = latestRestart(restartDir);
+        if (r.empty())
+            throw InputError("--resume: no restart file in '" + restartDir + "' (run without --resume to start)");
+        const auto parts = splitBlob(sim.loadRestart(r));
+        if (parts.size() != 3) throw InputError("restart file '" + r + "': observer state is corrupt");
+        out.loadState(parts[0]);
+        if (exp) exp->loadState(parts[1]);
+        std::memcpy(&settleTime, parts[2].data(), std::min(parts[2].size(), sizeof settleTime));
+        resumedFrom = w.step;
+        out.start(true, w.time);
+        if (!opt.quiet) std::fprintf(stderr, "[run] resumed from %s (step %lld, t = %.6g s)\n", r.c_str(), w.step, w.time);
+    } else {
+        if (scene.settle.enabled) {
+            if (!opt.quiet) std::fprintf(stderr, "[run] settling %zu particles...\n", w.size());
+            settleTime = sim.settle();
+            if (!opt.quiet) std::fprintf(stderr, "[run] settled after %.4g s of simulated time\n", settleTime);
+        } else {
+            sim.prepare();
+        }
+        out.start(false, 0.0);
+        out.afterStep(true);  // state at t = 0
+    }
+
+    auto saveRestart = [&]() {
+        const std::string name = restartDir + "/restart_" + stepName(w.step) + ".bin";
+        const std::string settleBlob(reinterpret_cast<const char*>(&settleTime), sizeof settleTime);
+        sim.saveRestart(name, joinBlob({out.saveState(), exp ? exp->saveState() : std::string(), settleBlob}));
+        // Keep the newest two restart files.
+        std::vector<std::string> all;
+        if (DIR* d = opendir(restartDir.c_str())) {
+            while (dirent* e = readdir(d)) {
+                const std::string n = e->d_name;
+                if (n.rfind("restart_", 0) == 0 && n.size() > 4 && n.substr(n.size() - 4) == ".bin") all.push_back(n);
+            }
+            closedir(d);
+        }
+        std::sort(all.begin(), all.end());
+        for (size_t k = 0; k + 2 < all.size(); ++k) std::remove((restartDir + "/" + all[k]).c_str());
+    };
+
+    std::signal(SIGINT, onSignal);
+    std::signal(SIGTERM, onSignal);
+    const long long total = sim.stepsTotal();
+    const long long firstStep = w.step;
+    const auto loop0 = std::chrono::steady_clock::now();
+    auto lastProgress = loop0;
+    int exitCode = 0;
+    std::string status = "complete";
+    while (w.step < total) {
+        sim.step();
+        if (exp) exp->afterStep(sim);
+        out.afterStep(w.step == total);
+        if (out.restartDue(w.step) && w.step < total) saveRestart();
+        const auto now = std::chrono::steady_clock::now();
+        const double sinceProgress = std::chrono::duration<double>(now - lastProgress).count();
+        if (sinceProgress >= scene.output.progressInterval || gStopSignal) {
+            lastProgress = now;
+            // A blown-up state would only waste the rest of the run: stop with a clear message.
+            for (size_t i = 0; i < w.size(); ++i)
+                if (!w.x[i].allFinite() || !w.v[i].allFinite()) {
+                    std::ostringstream m;
+                    m << "simulation became unstable at step " << w.step << " (t = " << w.time << " s): particle " << i
+                      << " has a non-finite state; reduce time.dt or check overlaps in the initial state";
+                    throw std::runtime_error(m.str());
+                }
+            if (!opt.quiet) {
+                const double el = std::chrono::duration<double>(now - loop0).count();
+                const double done = double(w.step - firstStep);
+                const double rate = done * double(w.size()) / std::max(el, 1e-9);
+                const double eta = el / std::max(done, 1.0) * double(total - w.step);
+                std::fprintf(stderr, "[run] step %lld/%lld (%5.1f%%)  t = %.4e s  %.3e particle-steps/s  ETA %s\n",
+                             w.step, total, 100.0 * double(w.step) / double(total), w.time, rate, hms(eta).c_str());
+            }
+        }
+        if (gStopSignal) {
+            out.afterStep(true);
+            saveRestart();
+            std::fprintf(stderr, "[run] interrupted at step %lld (t = %.6g s); outputs so far are complete.\n"
+                                 "[run] resume with: %s\n", w.step, w.time, resumeCmd.c_str());
+            exitCode = 130;
+            status = "interrupted";
+            break;
+        }
+    }
+    const double loopWall = std::chrono::duration<double>(std::chrono::steady_clock::now() - loop0).count();
+    const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - wall0).count();
+    if (exitCode == 0) {
+        saveRestart();
+        out.writeFinalCsv();
+    }
+
+    const TimeStepLimits lim = computeTimeStepLimits(scene, w);
+    Json j = Json::object();
+    j["scene"] = scene.file;
+    j["name"] = scene.name;
+    j["status"] = status;
+    j["git_version"] = RASP_GIT_VERSION;
+    j["contact_model"] = scene.contactModel;
+    j["particles"] = int64_t(w.size());
+    j["clumps"] = int64_t(w.clumps.size());
+    j["tools"] = int64_t(w.tools.size());
+    j["dt"] = w.dt;
+    j["steps"] = int64_t(w.step);
+    j["steps_this_run"] = int64_t(w.step - firstStep);
+    j["simulated_time"] = w.time;
+    j["settle_time"] = settleTime;
+    if (resumedFrom >= 0) j["resumed_from_step"] = int64_t(resumedFrom);
+    j["threads"] = int64_t(omp_get_max_threads());
+    j["wall_time_s"] = wall;
+    j["step_loop_wall_time_s"] = loopWall;
+    j["particle_steps_per_second"] = double(w.step - firstStep) * double(w.size()) / std::max(loopWall, 1e-9);
+    j["peak_memory_mib"] = int64_t(peakRssMiB());
+    j["neighbor_list_builds"] = int64_t(sim.neighbors().builds);
+    j["kinetic_energy"] = sim.kineticEnergy();
+    j["timestep"]["rayleigh_time"] = lim.rayleigh;
+    j["timestep"]["hertz_contact_time"] = lim.hertz < 1e300 ? Json(lim.hertz) : Json(nullptr);
+    j["timestep"]["impact_speed"] = lim.impactSpeed;
+    j["timestep"]["safe_dt"] = lim.safeDt;
+    if (exp) {
+        Json e = Json::object();
+        e["kind"] = exp->kind();
+        for (const auto& [k, v] : exp->results()) e[k] = v;
+        j["experiment"] = e;
+    }
+    writeFileAtomic(opt.outDir + "/summary.json", j.dump(2) + "\n");
+    if (!opt.quiet && exitCode == 0)
+        std::fprintf(stderr, "[run] done: %lld steps, %zu particles, %.2f s wall, %.3e particle-steps/s -> %s\n",
+                     w.step - firstStep, w.size(), wall, j["particle_steps_per_second"].asDouble(), opt.outDir.c_str());
+    return exitCode;
+}
+
+}  // namespace rasp

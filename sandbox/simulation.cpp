@@ -1,0 +1,309 @@
+#include "sandbox/simulation.h"
+
+#include <omp.h>
+
+#include <cmath>
+#include <cstring>
+#include <fstream>
+#include <sstream>
+
+#include "sandbox/atomic_file.h"
+#include "sandbox/errors.h"
+#include "sandbox/timestep_check.h"
+#include "sandbox/world_build.h"
+
+namespace rasp {
+
+Simulation::Simulation(const Scene& scene) : scene_(scene) {
+    if (scene_.threads > 0) omp_set_num_threads(scene_.threads);
+    model_ = findContactModel(scene_.contactModel);
+    if (!model_) {
+        std::string names;
+        for (const auto& n : contactModelNames()) names += (names.empty() ? "" : ", ") + n;
+        throw InputError(scene_.file + ": contact_model: unknown model '" + scene_.contactModel +
+                         "'; registered models: " + names);
+    }
+    world_ = buildWorld(scene_);
+    checkTimeStep(scene_, world_);
+    // Skin: a quarter of the largest radius; a settled bed then rebuilds rarely, and a 4 m/s flow at
+    // dt = 1 µs rebuilds about every 30 steps.
+    neighbors_.setSkin(0.25 * std::max(world_.maxRadius(), 1e-12));
+    syncClumpMembers();
+}
+
+long long Simulation::stepsTotal() const { return std::llround(scene_.time.duration / scene_.time.dt); }
+
+void Simulation::updateTools(double t) {
+    for (Tool& tool : world_.tools) tool.pose = toolPoseAt(tool, t);
+}
+
+void Simulation::prepare() {
+    updateTools(settling_ ? 0.0 : world_.time);
+    computeForces();
+}
+
+void Simulation::computeForces() {
+    World& w = world_;
+    if (neighbors_.needsRebuild(w.x)) neighbors_.build(w.x, w.radius, w.clump);
+    model_->pairForces(w, neighbors_, scratch_);
+    model_->toolForces(w, scratch_);
+    const int n = int(w.size());
+#pragma omp parallel for schedule(static) if (n >= kParallelMin)
+    for (int i = 0; i < n; ++i)
+        if (w.clump[i] < 0) w.force[i] += w.mass[i] * w.gravity;
+    for (Clump& c : w.clumps) {
+        c.force = c.mass * w.gravity;
+        c.torque.setZero();
+        for (int m : c.members) {
+            c.force += w.force[m];
+            c.torque += (w.x[m] - c.x).cross(w.force[m]) + w.torque[m];
+        }
+    }
+}
+
+void Simulation::kick(double h) {
+    World& w = world_;
+    const int n = int(w.size());
+#pragma omp parallel for schedule(static) if (n >= kParallelMin)
+    for (int i = 0; i < n; ++i) {
+        if (w.clump[i] >= 0) continue;
+        w.v[i] += h * w.invMass[i] * w.force[i];
+        w.omega[i] += h * w.invInertia[i] * w.torque[i];
+    }
+    for (Clump& c : w.clumps) {
+        c.v += (h / c.mass) * c.force;
+        c.angularMomentum += h * c.torque;
+    }
+    syncClumpMembers();
+}
+
+void Simulation::drift(double h) {
+    World& w = world_;
+    const int n = int(w.size());
+#pragma omp parallel for schedule(static) if (n >= kParallelMin)
+    for (int i = 0; i < n; ++i)
+        if (w.clump[i] < 0) w.x[i] += h * w.v[i];
+    for (Clump& c : w.clumps) {
+        c.x += h * c.v;
+        // Rotate by ω h (exponential map), ω from the angular momentum at the half step.
+        const Vec3 om = c.omega();
+        const double a = om.norm() * h;
+        if (a > 0) c.q = (Quat(Eigen::AngleAxisd(a, om.normalized())) * c.q).normalized();
+    }
+    syncClumpMembers();
+}
+
+void Simulation::syncClumpMembers() {
+    World& w = world_;
+    for (const Clump& c : w.clumps) {
+        const Mat3 r = c.q.toRotationMatrix();
+        const Vec3 om = c.omega();
+        for (size_t k = 0; k < c.members.size(); ++k) {
+            const int m = c.members[k];
+            const Vec3 arm = r * c.bodyOffsets[k];
+            w.x[m] = c.x + arm;
+            w.v[m] = c.v + om.cross(arm);
+            w.omega[m] = om;
+        }
+    }
+}
+
+void Simulation::step() {
+    World& w = world_;
+    const double dt = w.dt;
+    kick(0.5 * dt);
+    drift(dt);
+    const long long next = w.step + 1;
+    updateTools(settling_ ? 0.0 : double(next) * dt);
+    computeForces();
+    kick(0.5 * dt);
+    w.step = next;
+    w.time = double(next) * dt;  // t = step · dt, no accumulated round-off
+}
+
+double Simulation::settle() {
+    if (!scene_.settle.enabled) return 0.0;
+    World& w = world_;
+    settling_ = true;
+    prepare();
+    const long long check = std::max(1LL, std::llround(scene_.settle.checkInterval / w.dt));
+    const long long maxSteps = std::llround(scene_.settle.maxTime / w.dt);
+    long long s = 0;
+    double keParticle = 0;
+    while (true) {
+        step();
+        ++s;
+        if (s % check == 0) {
+            keParticle = kineticEnergy() / std::max<size_t>(1, w.size());
+            if (keParticle < scene_.settle.kineticEnergyPerParticle) break;
+            if (s >= maxSteps) {
+                std::ostringstream m;
+                m << scene_.file << ": settle: the kinetic energy per particle is still " << keParticle
+                  << " J after settle.max_time = " << scene_.settle.maxTime
+                  << " s (threshold settle.kinetic_energy_per_particle = " << scene_.settle.kineticEnergyPerParticle
+                  << " J); raise max_time or the threshold";
+                throw InputError(m.str());
+            }
+        }
+    }
+    settling_ = false;
+    const double tSettle = double(s) * w.dt;
+    w.step = 0;
+    w.time = 0;
+    prepare();
+    return tSettle;
+}
+
+double Simulation::kineticEnergy() const {
+    const World& w = world_;
+    double e = 0;
+    for (size_t i = 0; i < w.size(); ++i) {
+        if (w.clump[i] >= 0) continue;
+        e += 0.5 * w.mass[i] * w.v[i].squaredNorm() + 0.5 / w.invInertia[i] * w.omega[i].squaredNorm();
+    }
+    for (const Clump& c : w.clumps) e += 0.5 * c.mass * c.v.squaredNorm() + 0.5 * c.angularMomentum.dot(c.omega());
+    return e;
+}
+
+double Simulation::potentialEnergy() const {
+    const World& w = world_;
+    double e = 0;
+    for (size_t i = 0; i < w.size(); ++i)
+        if (w.clump[i] < 0) e -= w.mass[i] * w.gravity.dot(w.x[i]);
+    for (const Clump& c : w.clumps) e -= c.mass * w.gravity.dot(c.x);
+    return e;
+}
+
+double Simulation::elasticEnergy() const {
+    // U = 8/15 E* sqrt(R*) δ^(5/2), the work of the Hertz force (4/3) E* sqrt(R*) δ^(3/2).
+    const World& w = world_;
+    double e = 0;
+    const NeighborList& nl = neighbors_;
+    for (size_t i = 0; i < w.size(); ++i) {
+        for (int k = nl.rowStart[i]; k < nl.rowStart[i + 1]; ++k) {
+            const int j = nl.partner[k];
+            const double d = w.radius[i] + w.radius[j] - (w.x[i] - w.x[j]).norm();
+            if (d <= 0) continue;
+            const double rEff = w.radius[i] * w.radius[j] / (w.radius[i] + w.radius[j]);
+            e += 8.0 / 15.0 * w.pair(w.material[i], w.material[j]).eStar * std::sqrt(rEff) * std::pow(d, 2.5);
+        }
+        for (const ToolContact& c : w.toolContacts[i]) {
+            // overlap from the stored point: |x − p| = r − δ/2
+            const double d = 2.0 * (w.radius[i] - (w.x[i] - c.point).norm());
+            if (d <= 0) continue;
+            e += 8.0 / 15.0 * w.pair(w.material[i], w.tools[c.tool].material).eStar * std::sqrt(w.radius[i]) *
+                 std::pow(d, 2.5);
+        }
+    }
+    return e;
+}
+
+// ---- restart ---------------------------------------------------------------------------------------
+
+namespace {
+constexpr char kMagic[8] = {'R', 'A', 'S', 'P', 'R', 'S', 'T', '1'};
+
+struct Out {
+    std::string buf;
+    template <class T>
+    void pod(const T& v) { buf.append(reinterpret_cast<const char*>(&v), sizeof(T)); }
+    template <class T>
+    void vec(const std::vector<T>& v) {
+        pod(uint64_t(v.size()));
+        buf.append(reinterpret_cast<const char*>(v.data()), v.size() * sizeof(T));
+    }
+    void str(const std::string& s) { pod(uint64_t(s.size())); buf += s; }
+};
+
+struct In {
+    const std::string& buf;
+    size_t pos = 0;
+    std::string path;
+    void need(size_t n) {
+        if (pos + n > buf.size()) throw InputError("restart file '" + path + "' is truncated or corrupt");
+    }
+    template <class T>
+    void pod(T& v) { need(sizeof(T)); std::memcpy(&v, buf.data() + pos, sizeof(T)); pos += sizeof(T); }
+    template <class T>
+    void vec(std::vector<T>& v) {
+        uint64_t n = 0;
+        pod(n);
+        need(n * sizeof(T));
+        v.resize(n);
+        std::memcpy(static_cast<void*>(v.data()), buf.data() + pos, n * sizeof(T));
+        pos += n * sizeof(T);
+    }
+    void str(std::string& s) { uint64_t n = 0; pod(n); need(n); s.assign(buf, pos, n); pos += n; }
+};
+}  // namespace
+
+void Simulation::saveRestart(const std::string& path, const std::string& observerBlob) const {
+    const World& w = world_;
+    Out o;
+    o.buf.append(kMagic, 8);
+    o.pod(uint64_t(w.size()));
+    o.pod(w.dt);
+    o.pod(w.step);
+    o.vec(w.x); o.vec(w.v); o.vec(w.omega); o.vec(w.force); o.vec(w.torque);
+    for (const auto& tc : w.toolContacts) o.vec(tc);
+    o.pod(uint64_t(w.clumps.size()));
+    for (const Clump& c : w.clumps) {
+        o.pod(c.x); o.pod(c.v); o.pod(c.q.coeffs().eval()); o.pod(c.angularMomentum); o.pod(c.force); o.pod(c.torque);
+    }
+    o.pod(uint64_t(w.tools.size()));
+    for (const Tool& t : w.tools) { o.pod(t.force); o.pod(t.torque); }
+    const NeighborList& nl = neighbors_;
+    o.vec(nl.rowStart); o.vec(nl.partner); o.vec(nl.history); o.vec(nl.touching);
+    o.vec(nl.revStart); o.vec(nl.revEntry); o.vec(nl.entryOwner); o.vec(nl.xAtBuild);
+    o.pod(nl.builds);
+    o.str(observerBlob);
+    writeFileAtomic(path, o.buf);
+}
+
+std::string Simulation::loadRestart(const std::string& path) {
+    std::ifstream f(path, std::ios::binary);
+    if (!f) throw InputError("cannot read restart file '" + path + "'");
+    std::stringstream ss;
+    ss << f.rdbuf();
+    const std::string buf = ss.str();
+    In in{buf, 0, path};
+    in.need(8);
+    if (std::memcmp(buf.data(), kMagic, 8) != 0) throw InputError("'" + path + "' is not a rasp-dem restart file");
+    in.pos = 8;
+    World& w = world_;
+    uint64_t n = 0;
+    double dt = 0;
+    in.pod(n);
+    in.pod(dt);
+    if (n != w.size() || dt != w.dt)
+        throw InputError("restart file '" + path + "' was written by a different scene (" + std::to_string(n) +
+                         " particles, dt " + std::to_string(dt) + "; this scene has " + std::to_string(w.size()) +
+                         " particles, dt " + std::to_string(w.dt) + ")");
+    in.pod(w.step);
+    w.time = double(w.step) * w.dt;
+    in.vec(w.x); in.vec(w.v); in.vec(w.omega); in.vec(w.force); in.vec(w.torque);
+    for (auto& tc : w.toolContacts) in.vec(tc);
+    uint64_t nc = 0;
+    in.pod(nc);
+    if (nc != w.clumps.size()) throw InputError("restart file '" + path + "': clump count differs from the scene");
+    for (Clump& c : w.clumps) {
+        Eigen::Vector4d qc;
+        in.pod(c.x); in.pod(c.v); in.pod(qc); in.pod(c.angularMomentum); in.pod(c.force); in.pod(c.torque);
+        c.q.coeffs() = qc;
+    }
+    uint64_t nt = 0;
+    in.pod(nt);
+    if (nt != w.tools.size()) throw InputError("restart file '" + path + "': tool count differs from the scene");
+    for (Tool& t : w.tools) { in.pod(t.force); in.pod(t.torque); }
+    NeighborList& nl = neighbors_;
+    in.vec(nl.rowStart); in.vec(nl.partner); in.vec(nl.history); in.vec(nl.touching);
+    in.vec(nl.revStart); in.vec(nl.revEntry); in.vec(nl.entryOwner); in.vec(nl.xAtBuild);
+    in.pod(nl.builds);
+    std::string blob;
+    in.str(blob);
+    updateTools(w.time);
+    syncClumpMembers();
+    return blob;
+}
+
+}  // namespace rasp

@@ -1,0 +1,36 @@
+#include "sandbox/world.h"
+
+#include <algorithm>
+#include <cmath>
+
+namespace rasp {
+
+Vec3 Clump::omega() const { return inertiaWorldInverse() * angularMomentum; }
+
+Mat3 Clump::inertiaWorldInverse() const {
+    const Mat3 r = q.toRotationMatrix();
+    return r * inertiaBody.inverse() * r.transpose();
+}
+
+double World::maxRadius() const {
+    double r = 0;
+    for (double ri : radius) r = std::max(r, ri);
+    return r;
+}
+
+PairCoeffs makePairCoeffs(const MaterialDef& a, const MaterialDef& b, const PairDef& p) {
+    constexpr double kPi = 3.14159265358979323846;
+    PairCoeffs c;
+    // physics.md §1
+    c.eStar = 1.0 / ((1 - a.poissonRatio * a.poissonRatio) / a.youngsModulus +
+                     (1 - b.poissonRatio * b.poissonRatio) / b.youngsModulus);
+    c.gStar = 1.0 / (2 * (2 - a.poissonRatio) * (1 + a.poissonRatio) / a.youngsModulus +
+                     2 * (2 - b.poissonRatio) * (1 + b.poissonRatio) / b.youngsModulus);
+    const double le = std::log(p.restitution);
+    c.beta = le / std::sqrt(le * le + kPi * kPi);  // 0 for e = 1
+    c.friction = p.friction;
+    c.rollingFriction = p.rollingFriction;
+    return c;
+}
+
+}  // namespace rasp

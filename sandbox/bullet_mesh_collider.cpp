@@ -6,6 +6,7 @@
 
 #include <algorithm>
 #include <array>
+#include <cstdint>
 #include <stdexcept>
 
 #include "sandbox/bullet_settings.h"
@@ -70,34 +71,58 @@ bool onTriangle(const Vec3& p, const TriMesh& m, int tri, double tol) {
 
 /// Reduces candidates to one contact per local minimum of the distance (see MeshCollider::query).
 void reduceContacts(const TriMesh& mesh, double tol, std::vector<TriangleHit>& hits) {
-    std::sort(hits.begin(), hits.end(), hitOrder);
     const size_t n = hits.size();
     const double tol2 = tol * tol;
-    std::array<unsigned char, 128> smallFlags;
-    std::vector<unsigned char> bigFlags;  // only for unusually many candidates (very fine meshes)
+    // Per-call scratch on the stack; the heap only for unusually many candidates (very fine meshes).
+    constexpr size_t kSmall = 128;
+    std::array<uint32_t, kSmall> smallOrder;
+    std::array<unsigned char, kSmall> smallFlags;
+    std::vector<uint32_t> bigOrder;
+    std::vector<unsigned char> bigFlags;
+    uint32_t* byDepth = smallOrder.data();
     unsigned char* dominated = smallFlags.data();
-    if (n > smallFlags.size()) {
+    if (n > kSmall) {
+        bigOrder.resize(n);
         bigFlags.resize(n);
+        byDepth = bigOrder.data();
         dominated = bigFlags.data();
     }
+    // Deepest first: a dominating triangle is strictly closer than the point it dominates, so for each
+    // candidate only the deeper ones need testing, nearest first (usually the first test decides).
+    for (size_t i = 0; i < n; ++i) byDepth[i] = static_cast<uint32_t>(i);
+    std::sort(byDepth, byDepth + n, [&](uint32_t a, uint32_t b) {
+        if (hits[a].overlap != hits[b].overlap) return hits[a].overlap > hits[b].overlap;
+        return hitOrder(hits[a], hits[b]);
+    });
     bool anyKept = false;
-    for (size_t i = 0; i < n; ++i) {
-        dominated[i] = 0;
-        for (size_t j = 0; j < n && !dominated[i]; ++j) {
-            if (j == i || (hits[i].point - hits[j].point).squaredNorm() <= tol2) continue;
-            if (onTriangle(hits[i].point, mesh, hits[j].triangle, tol)) dominated[i] = 1;
+    for (size_t ii = 0; ii < n; ++ii) {
+        const TriangleHit& hi = hits[byDepth[ii]];
+        bool dom = false;
+        // A face point is interior to its own triangle, hence a local minimum: always kept (only
+        // coincident duplicates are merged below).
+        if (hi.feature != TriFeature::Face) {
+            for (size_t jj = 0; jj < n && !dom; ++jj) {
+                const TriangleHit& hj = hits[byDepth[jj]];
+                if (hj.overlap < hi.overlap - tol) break;  // cannot be closer
+                if (jj == ii || (hi.point - hj.point).squaredNorm() <= tol2) continue;
+                dom = onTriangle(hi.point, mesh, hj.triangle, tol);
+            }
         }
-        anyKept |= !dominated[i];
+        dominated[byDepth[ii]] = dom;
+        anyKept |= !dom;
     }
-    if (!anyKept) {  // rounding safety net: the deepest candidate is always a real contact
-        size_t best = 0;
-        for (size_t i = 1; i < n; ++i)
-            if (hits[i].overlap > hits[best].overlap) best = i;
-        dominated[best] = 0;
-    }
+    if (!anyKept) dominated[byDepth[0]] = 0;  // rounding safety net: the deepest is always a contact
+    // Compact the survivors in output order (Face, Edge, Vertex; triangle index), merging coincident
+    // points into the first of them.
     size_t kept = 0;
     for (size_t i = 0; i < n; ++i) {
         if (dominated[i]) continue;
+        hits[kept++] = hits[i];
+    }
+    hits.resize(kept);
+    std::sort(hits.begin(), hits.end(), hitOrder);
+    kept = 0;
+    for (size_t i = 0; i < hits.size(); ++i) {
         bool same = false;
         for (size_t k = 0; k < kept && !same; ++k) same = (hits[k].point - hits[i].point).squaredNorm() <= tol2;
         if (!same) hits[kept++] = hits[i];
@@ -110,8 +135,10 @@ void reduceContacts(const TriMesh& mesh, double tol, std::vector<TriangleHit>& h
 struct MeshCollider::Impl {
     TriMesh mesh;
     Aabb bounds;
-    // Declaration order = reverse destruction order: the shape refers to the arrays, which refer to mesh.
+    // Declaration order = reverse destruction order: the shape refers to the tree and the arrays, the
+    // arrays to the mesh.
     std::unique_ptr<btTriangleIndexVertexArray> arrays;
+    std::unique_ptr<btOptimizedBvh> bvh;  // ours: the shape does not own a tree given by setOptimizedBvh
     std::unique_ptr<btBvhTriangleMeshShape> shape;
 };
 
@@ -138,15 +165,42 @@ MeshCollider::MeshCollider(TriMesh mesh) : impl_(std::make_unique<Impl>()) {
         part.m_vertexType = PHY_DOUBLE;
         impl_->arrays->addIndexedMesh(part, PHY_INTEGER);
     }
-    // Quantised AABB tree (16-bit boxes, rounded outwards, so candidate sets are conservative: the
-    // exact test decides). Bullet's build pads the quantisation range by 1 m and thin triangle boxes
-    // to 2 mm (metre-sized constants); both only add candidates, never lose one.
-    impl_->shape = std::make_unique<btBvhTriangleMeshShape>(impl_->arrays.get(), /*useQuantizedAabbCompression=*/true,
-                                                            /*buildBvh=*/true);
-    impl_->shape->setMargin(btScalar(bulletShapeMargin()));
+    const Aabb& box = impl_->bounds;
+    impl_->arrays->setPremadeAabb(toBt(box.lo), toBt(box.hi));
+
+    // Quantised AABB tree (16-bit boxes rounded outwards, so candidate sets are conservative; the exact
+    // test decides). We fill the leaves ourselves instead of btOptimizedBvh::build, which pads the
+    // quantisation range by 1 m and every triangle box thinner than 2 mm to 2 mm (metre-sized
+    // constants: on a fine tool mesh they tripled the candidates per 1 mm sphere). Here the range is
+    // the mesh box plus 1 % and each leaf is its triangle's exact box, rounded outwards by at most
+    // one quantum (range / 65533).
+    impl_->bvh.reset(new btOptimizedBvh());
+    btOptimizedBvh& bvh = *impl_->bvh;
+    const double margin = 0.01 * (box.hi - box.lo).maxCoeff() + 1e-9;
+    bvh.setQuantizationValues(toBt(box.lo), toBt(box.hi), btScalar(margin));
+    auto& leaves = bvh.getLeafNodeArray();
+    leaves.resize(static_cast<int>(nTri));
+    for (size_t t = 0; t < nTri; ++t) {
+        const auto& tri = m.triangles[t];
+        const Vec3& a = m.vertices[tri[0]];
+        const Vec3& b = m.vertices[tri[1]];
+        const Vec3& c = m.vertices[tri[2]];
+        btQuantizedBvhNode& node = leaves[static_cast<int>(t)];
+        bvh.quantize(node.m_quantizedAabbMin, toBt(a.cwiseMin(b).cwiseMin(c)), 0);
+        bvh.quantize(node.m_quantizedAabbMax, toBt(a.cwiseMax(b).cwiseMax(c)), 1);
+        const int part = static_cast<int>(t / kPartTriangles);
+        const int index = static_cast<int>(t % kPartTriangles);
+        node.m_escapeIndexOrTriangleIndex = (part << (31 - MAX_NUM_PARTS_IN_BITS)) | index;
+    }
+    bvh.buildInternal();
     // The stackless traversals update a global statistics counter (maxIterations) on every query, a data
     // race under OpenMP; the recursive traversal of the quantised tree touches only its arguments.
-    impl_->shape->getOptimizedBvh()->setTraversalMode(btQuantizedBvh::TRAVERSAL_RECURSIVE);
+    bvh.setTraversalMode(btQuantizedBvh::TRAVERSAL_RECURSIVE);
+
+    impl_->shape = std::make_unique<btBvhTriangleMeshShape>(impl_->arrays.get(), /*useQuantizedAabbCompression=*/true,
+                                                            /*buildBvh=*/false);
+    impl_->shape->setOptimizedBvh(impl_->bvh.get());
+    impl_->shape->setMargin(btScalar(bulletShapeMargin()));
 }
 
 MeshCollider::~MeshCollider() = default;

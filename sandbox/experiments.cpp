@@ -122,6 +122,8 @@ public:
     }
     bool finished() const override { return st_.phase == 2; }
     std::string kind() const override { return "inclined_plane"; }
+    // Once the sled slides it only accelerates down the slope: nothing more to measure.
+    bool endsRunWhenFinished() const override { return true; }
     std::vector<std::pair<std::string, double>> results() const override {
         if (st_.phase < 2) return {{"complete", 0}, {"final_angle_deg", st_.angle * 180 / kPi}};
         return {{"complete", 1},

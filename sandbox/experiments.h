@@ -19,6 +19,8 @@ public:
     virtual void afterStep(const Simulation& sim) = 0;
     /// True once the measurement is complete (the run may stop early).
     virtual bool finished() const = 0;
+    /// True if nothing after the measurement is of interest, so the run ends once finished().
+    virtual bool endsRunWhenFinished() const { return false; }
     virtual std::string kind() const = 0;
     /// Named results (SI units; names carry units where not SI).
     virtual std::vector<std::pair<std::string, double>> results() const = 0;

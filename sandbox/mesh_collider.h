@@ -28,11 +28,12 @@ public:
     ///
     /// Every triangle closer than `radius` gives a candidate (sphereTriangleContact). A candidate is a
     /// real contact only if its point is a local minimum of the distance to the mesh surface:
-    ///  * it is dropped when its point lies (within pointTolerance(radius)) on another candidate's
-    ///    triangle whose own closest point is elsewhere — that triangle is strictly closer around the
-    ///    point. This removes the "ghost" edge/vertex contacts of neighbouring triangles of a flat or
-    ///    convex surface (a sphere resting on triangle A near its edge gets no second contact from the
-    ///    coplanar neighbour B's edge);
+    ///  * a Face candidate (point interior to its triangle) always is;
+    ///  * an Edge/Vertex candidate is dropped when its point lies (within pointTolerance(radius)) on
+    ///    another candidate's triangle whose own closest point is elsewhere — that triangle is strictly
+    ///    closer around the point. This removes the "ghost" edge/vertex contacts of neighbouring
+    ///    triangles of a flat or convex surface (a sphere resting on triangle A near its edge gets no
+    ///    second contact from the coplanar neighbour B's edge point, which is not at the same place);
     ///  * candidates at the same point (within pointTolerance) are one contact: a sphere above an edge
     ///    or vertex shared by several triangles, or on a convex ridge, gets one contact. The kept one is
     ///    the first in the order Face, Edge, Vertex, then triangle index.
@@ -41,6 +42,8 @@ public:
     /// Output order: Face, then Edge, then Vertex contacts, each by increasing triangle index.
     /// Thread-safe for concurrent calls on the same collider (no shared mutable state; Bullet's quantised
     /// tree is walked with its recursive traversal, which, unlike the stackless ones, writes no global).
+    /// Cost (g++ -O2, this machine): ≈ 0.1 µs for a sphere inside the mesh box but away from triangles,
+    /// ≈ 1.3–1.6 µs for a 1 mm sphere touching a 4 224-triangle cylinder of 0.3 mm × 100 mm slivers.
     /// A non-finite centre or a radius that is not > 0 gives no contacts.
     void query(const Vec3& centreLocal, double radius, std::vector<TriangleHit>& out) const;
 

@@ -286,7 +286,15 @@ int runScene(const RunOptions& opt) {
     } else {
         if (scene.settle.enabled) {
             if (!opt.quiet) std::fprintf(stderr, "[run] settling %zu particles...\n", w.size());
-            settleTime = sim.settle();
+            auto last = std::chrono::steady_clock::now();
+            const double threshold = scene.settle.kineticEnergyPerParticle;
+            settleTime = sim.settle([&](double t, double ke) {
+                const auto now = std::chrono::steady_clock::now();
+                if (opt.quiet || std::chrono::duration<double>(now - last).count() < scene.output.progressInterval) return;
+                last = now;
+                std::fprintf(stderr, "[run] settling: t = %.4e s  kinetic energy per particle %.3e J (target %.3e J)\n",
+                             t, ke, threshold);
+            });
             if (!opt.quiet) std::fprintf(stderr, "[run] settled after %.4g s of simulated time\n", settleTime);
         } else {
             sim.prepare();
@@ -323,7 +331,12 @@ int runScene(const RunOptions& opt) {
     while (w.step < total) {
         sim.step();
         if (exp) exp->afterStep(sim);
-        out.afterStep(w.step == total);
+        const bool expDone = exp && exp->endsRunWhenFinished() && exp->finished();
+        out.afterStep(w.step == total || expDone);
+        if (expDone) {
+            status = "complete (experiment finished)";
+            break;
+        }
         if (out.restartDue(w.step) && w.step < total) saveRestart();
         const auto now = std::chrono::steady_clock::now();
         const double sinceProgress = std::chrono::duration<double>(now - lastProgress).count();

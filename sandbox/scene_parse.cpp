@@ -313,7 +313,7 @@ private:
         if (shape == "plane") {
             g.expectMap({"normal"});
             def.shape = ToolDef::Shape::Plane;
-            def.planeNormal = g.requireDirection("normal", "outward unit normal, world frame at t = 0");
+            def.planeNormal = g.requireDirection("normal", "outward unit normal in the tool frame");
         } else if (shape == "box") {
             g.expectMap({"size"});
             def.shape = ToolDef::Shape::Box;

@@ -8,11 +8,27 @@
 #include <sstream>
 
 #include "sandbox/atomic_file.h"
+#include "sandbox/bullet_settings.h"
 #include "sandbox/errors.h"
 #include "sandbox/timestep_check.h"
 #include "sandbox/world_build.h"
 
 namespace rasp {
+
+namespace {
+/// Smallest sphere radius the scene names (lists, fills, clumps); file groups are not read here.
+double smallestRadius(const Scene& s) {
+    double r = 1e300;
+    for (const auto& g : s.particles) {
+        for (const auto& e : g.entries) r = std::min(r, e.radius);
+        if (g.kind == ParticleGroupDef::Kind::Fill)
+            r = std::min(r, g.radius.kind == RadiusDist::Kind::Constant ? g.radius.value : g.radius.min);
+    }
+    for (const auto& c : s.clumps)
+        for (const auto& sp : c.spheres) r = std::min(r, sp.radius);
+    return r < 1e300 ? r : 5e-4;  // a file-only scene: the 1 mm particles this sandbox is for
+}
+}  // namespace
 
 Simulation::Simulation(const Scene& scene) : scene_(scene) {
     if (scene_.threads > 0) omp_set_num_threads(scene_.threads);
@@ -23,6 +39,8 @@ Simulation::Simulation(const Scene& scene) : scene_(scene) {
         throw InputError(scene_.file + ": contact_model: unknown model '" + scene_.contactModel +
                          "'; registered models: " + names);
     }
+    // Bullet's metre-sized globals, set for the particle size before any mesh is built (bullet_settings.h).
+    configureBulletForScale(smallestRadius(scene_));
     world_ = buildWorld(scene_);
     checkTimeStep(scene_, world_);
     // Skin: a quarter of the largest radius; a settled bed then rebuilds rarely, and a 4 m/s flow at
@@ -121,7 +139,7 @@ void Simulation::step() {
     w.time = double(next) * dt;  // t = step · dt, no accumulated round-off
 }
 
-double Simulation::settle() {
+double Simulation::settle(const std::function<void(double, double)>& progress) {
     if (!scene_.settle.enabled) return 0.0;
     World& w = world_;
     settling_ = true;
@@ -135,6 +153,7 @@ double Simulation::settle() {
         ++s;
         if (s % check == 0) {
             keParticle = kineticEnergy() / std::max<size_t>(1, w.size());
+            if (progress) progress(double(s) * w.dt, keParticle);
             if (keParticle < scene_.settle.kineticEnergyPerParticle) break;
             if (s >= maxSteps) {
                 std::ostringstream m;

@@ -2,6 +2,7 @@
 // The step loop: tool motion → neighbour list → contacts → forces → integration, on a World built from a
 // validated Scene. Velocity Verlet (kick–drift–kick), second order in dt for translation and rotation.
 // Analyses and observers drive it from outside (run_command.cpp, experiments.cpp).
+#include <functional>
 #include <memory>
 #include <string>
 
@@ -25,7 +26,8 @@ public:
     void step();
     /// Runs with gravity until the kinetic energy per particle drops below the scene's threshold; tools
     /// stay at their t = 0 pose; afterwards the clock is reset to 0. Returns the settling time [s].
-    double settle();
+    /// `progress` (optional) is called at every energy check with (settling time [s], KE per particle [J]).
+    double settle(const std::function<void(double, double)>& progress = {});
 
     World& world() { return world_; }
     const World& world() const { return world_; }

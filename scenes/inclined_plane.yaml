@@ -8,7 +8,7 @@ name: inclined_plane
 contact_model: hertz_mindlin_epsd2
 gravity: [0, 0, -9.81]
 time:
-  dt: 5.0e-6          # 0.17 of the Rayleigh time of a 1 mm sphere with E = 5e7 Pa
+  dt: 3.0e-6          # Hertz time of the sled contacts at 1 cm/s is 1.7e-4 s: 55 steps
   duration: 12.55     # 0.05 s at rest, then up to 2.5° of tilt at 0.2°/s
   impact_speed: 0.01  # the sled is placed touching; contacts are persistent, not impacts
 materials:

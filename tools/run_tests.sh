@@ -1,0 +1,13 @@
+#!/usr/bin/env bash
+# README command 2 (and .ci/run): install what is missing, build Release in build/ and run every test
+# through ctest; then build Debug with AddressSanitizer + UndefinedBehaviorSanitizer in build-asan/ and
+# run the tests again (RASP_TEST_QUICK=1 shortens the long physics tests there).
+set -euo pipefail
+cd "$(dirname "$0")/.."
+tools/setup_deps.sh
+tools/build.sh build Release
+(cd build && ctest --output-on-failure -j"$(nproc)")
+tools/build.sh build-asan Debug -DRASP_SANITIZE=ON
+(cd build-asan && RASP_TEST_QUICK=1 ASAN_OPTIONS=detect_leaks=1 UBSAN_OPTIONS=print_stacktrace=1:halt_on_error=1 \
+   ctest --output-on-failure -j"$(nproc)")
+echo "[tests] Release and ASan/UBSan test runs passed"

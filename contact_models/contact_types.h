@@ -11,7 +11,7 @@ namespace rasp {
 struct PairCoeffs {
     double eStar = 0;           ///< E* = 1/[(1−ν_i²)/E_i + (1−ν_j²)/E_j] [Pa]
     double gStar = 0;           ///< G* = 1/[2(2−ν_i)(1+ν_i)/E_i + 2(2−ν_j)(1+ν_j)/E_j] [Pa]
-    double beta = 0;            ///< β = ln e / sqrt(ln² e + π²) [-] (≤ 0)
+    double beta = 0;            ///< damping β [-] (≤ 0), fitted to e (restitution_calibration.h)
     double friction = 0;        ///< μ [-]
     double rollingFriction = 0; ///< μ_r [-]
 };
@@ -40,7 +40,7 @@ struct ContactForce {
     Vec3 torqueI;  ///< torque on i about its centre [N·m]
     Vec3 torqueJ;  ///< torque on j about its centre, using leverJ [N·m]
     Vec3 coupleJ;  ///< the pure couple on j (rolling resistance) for hosts that take moments elsewhere
-    double normalForce;  ///< signed normal force magnitude (negative = attraction near separation) [N]
+    double normalForce;  ///< normal force magnitude, ≥ 0 [N]
 };
 
 }  // namespace rasp

@@ -1,7 +1,7 @@
 #pragma once
 // EPSD2 rolling resistance (Ai, Chen, Rotter & Ooi 2011, Powder Technology 206:269, "model type C"
 // without damping as in LIGGGHTS `rolling_friction epsd2`): an elastic-perfectly-plastic spring moment
-//   k_r = k_t R*²,  M_r ← M_r + k_r ω_rel,t Δt,  |M_r| ≤ μ_r R* |F_n|.
+//   k_r = k_t R*²,  M_r ← M_r + k_r ω_rel,t Δt,  |M_r| ≤ μ_r R* F_n.
 // ω_rel,t is the relative angular velocity without its torsional (normal) part.
 #include <cmath>
 
@@ -18,7 +18,7 @@ inline Vec3 rollingTorque(const PairCoeffs& p, const ContactGeometry& g, double 
     const Vec3 wRoll = g.omegaRel - g.omegaRel.dot(n) * n;
     h.rolling -= h.rolling.dot(n) * n;  // keep the spring moment tangential
     h.rolling += kr * wRoll * dt;
-    const double mMax = p.rollingFriction * g.rEff * std::abs(fn);  // Ai et al. (2011) eq. 21
+    const double mMax = p.rollingFriction * g.rEff * fn;  // Ai et al. (2011) eq. 21
     const double m = h.rolling.norm();
     if (m > mMax) h.rolling *= (m > 0.0 ? mMax / m : 0.0);
     return -h.rolling;

@@ -4,10 +4,12 @@
 // Mindlin no-slip stiffness; Tsuji et al. (1992) form of the damping with the sqrt(5/6) factor used by
 // LIGGGHTS.
 //
-// Why attraction is allowed: with γ_n = −2 sqrt(5/6) β sqrt(S_n m*), the normal force goes slightly
-// negative just before separation. Clamping it at zero raises the measured restitution (0.65 → 0.6745,
-// physics.md §6). Letting it act until δ = 0 makes the rebound speed ratio equal the input e at every
-// impact speed (checked independently by tests/test_chung_ooi.cpp, Chung & Ooi 2011 test 3).
+// The normal force never pulls: F_n = max(0, k_n δ − γ_n v_n). Non-cohesive grains cannot transmit
+// tension, and an attractive dashpot force would make Coulomb friction act on more than the normal
+// impulse. The damping coefficient β is fitted so that this clamped law rebounds with the input e at
+// every impact speed (restitution_calibration.h); the standard β = ln e / sqrt(ln² e + π²) would give
+// 0.65 → 0.6745 (physics.md §6). Verified by tests/test_chung_ooi.cpp (Chung & Ooi 2011 test 3).
+#include <algorithm>
 #include <cmath>
 
 #include "contact_models/contact_types.h"
@@ -16,7 +18,7 @@ namespace rasp::hertz_mindlin {
 
 /// Normal force magnitude (signed, along n) and the normal stiffness quantities needed downstream.
 struct NormalResult {
-    double fn;   ///< k_n δ − γ_n v_n [N]
+    double fn;   ///< max(0, k_n δ − γ_n v_n) [N]
     double sn;   ///< S_n = 2 E* sqrt(R* δ) [N/m]
 };
 
@@ -25,7 +27,7 @@ inline NormalResult normal(const PairCoeffs& p, const ContactGeometry& g, double
     const double sn = 2.0 * p.eStar * sqrtRd;                 // S_n, physics.md §1
     const double kn = (4.0 / 3.0) * p.eStar * sqrtRd;         // k_n = 4/3 E* sqrt(R* δ)
     const double gammaN = -2.0 * std::sqrt(5.0 / 6.0) * p.beta * std::sqrt(sn * g.mEff);
-    return {kn * g.overlap - gammaN * vn, sn};
+    return {std::max(0.0, kn * g.overlap - gammaN * vn), sn};
 }
 
 /// Tangential force on i. Updates the shear history. |F_t| ≤ μ |F_n| (Coulomb).
@@ -41,7 +43,7 @@ inline Vec3 tangential(const PairCoeffs& p, const ContactGeometry& g, const Vec3
     const double len1 = h.shear.norm();
     if (len1 > 0.0) h.shear *= len0 / len1;
     h.shear += vt * dt;  // s ← s + v_t Δt
-    const double fCrit = p.friction * std::abs(fn);
+    const double fCrit = p.friction * fn;
     Vec3 fSpring = -st * h.shear;
     const double fs = fSpring.norm();
     if (fs > fCrit) {

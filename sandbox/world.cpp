@@ -1,5 +1,7 @@
 #include "sandbox/world.h"
 
+#include "contact_models/restitution_calibration.h"
+
 #include <algorithm>
 #include <cmath>
 
@@ -19,15 +21,13 @@ double World::maxRadius() const {
 }
 
 PairCoeffs makePairCoeffs(const MaterialDef& a, const MaterialDef& b, const PairDef& p) {
-    constexpr double kPi = 3.14159265358979323846;
     PairCoeffs c;
     // physics.md §1
     c.eStar = 1.0 / ((1 - a.poissonRatio * a.poissonRatio) / a.youngsModulus +
                      (1 - b.poissonRatio * b.poissonRatio) / b.youngsModulus);
     c.gStar = 1.0 / (2 * (2 - a.poissonRatio) * (1 + a.poissonRatio) / a.youngsModulus +
                      2 * (2 - b.poissonRatio) * (1 + b.poissonRatio) / b.youngsModulus);
-    const double le = std::log(p.restitution);
-    c.beta = le / std::sqrt(le * le + kPi * kPi);  // 0 for e = 1
+    c.beta = dampingBetaForRestitution(p.restitution);  // for the clamped normal force; 0 for e = 1
     c.friction = p.friction;
     c.rollingFriction = p.rollingFriction;
     return c;

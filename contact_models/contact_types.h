@@ -14,6 +14,9 @@ struct PairCoeffs {
     double beta = 0;            ///< damping β [-] (≤ 0), fitted to e (restitution_calibration.h)
     double friction = 0;        ///< μ [-]
     double rollingFriction = 0; ///< μ_r [-]
+    // Derived once per pair so the per-contact kernel does fewer square roots:
+    double dampFactor = 0;      ///< −2 sqrt(5/6) β [-]: γ_n = dampFactor · sqrt(S_n m*)
+    double tangentDampRatio = 0;///< sqrt(S_t/S_n) = sqrt(4 G*/E*) [-]: γ_t = γ_n · this
 };
 
 /// Geometry and kinematics of one contact, i against j (j may be a tool). Normal points from j to i.

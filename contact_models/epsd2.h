@@ -10,17 +10,17 @@
 namespace rasp::epsd2 {
 
 /// Returns the rolling resistance moment acting on i (−M_r); j receives +M_r. Updates history.
-inline Vec3 rollingTorque(const PairCoeffs& p, const ContactGeometry& g, double fn, double dt,
+/// kt: the contact's tangential stiffness k_t [N/m]; fn: normal force ≥ 0 [N].
+inline Vec3 rollingTorque(const PairCoeffs& p, const ContactGeometry& g, double kt, double fn, double dt,
                           ContactHistory& h) {
     const Vec3& n = g.normal;
-    const double kt = 8.0 * p.gStar * std::sqrt(g.rEff * g.overlap);
     const double kr = kt * g.rEff * g.rEff;  // Ai et al. (2011) eq. 20 with the LIGGGHTS choice k_r = k_t R*²
     const Vec3 wRoll = g.omegaRel - g.omegaRel.dot(n) * n;
     h.rolling -= h.rolling.dot(n) * n;  // keep the spring moment tangential
-    h.rolling += kr * wRoll * dt;
+    h.rolling += (kr * dt) * wRoll;
     const double mMax = p.rollingFriction * g.rEff * fn;  // Ai et al. (2011) eq. 21
-    const double m = h.rolling.norm();
-    if (m > mMax) h.rolling *= (m > 0.0 ? mMax / m : 0.0);
+    const double m2 = h.rolling.squaredNorm();
+    if (m2 > mMax * mMax) h.rolling *= mMax / std::sqrt(m2);
     return -h.rolling;
 }
 

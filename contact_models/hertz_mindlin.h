@@ -16,46 +16,55 @@
 
 namespace rasp::hertz_mindlin {
 
-/// Normal force magnitude (signed, along n) and the normal stiffness quantities needed downstream.
-struct NormalResult {
-    double fn;   ///< max(0, k_n δ − γ_n v_n) [N]
-    double sn;   ///< S_n = 2 E* sqrt(R* δ) [N/m]
+/// Stiffness and damping of one contact at its current overlap (physics.md §1).
+struct Stiffness {
+    double kn;      ///< k_n = 4/3 E* sqrt(R* δ) [N/m] (secant: F = k_n δ)
+    double st;      ///< S_t = k_t = 8 G* sqrt(R* δ) [N/m]
+    double gammaN;  ///< γ_n = −2 sqrt(5/6) β sqrt(S_n m*) [N·s/m], S_n = 2 E* sqrt(R* δ)
+    double gammaT;  ///< γ_t = −2 sqrt(5/6) β sqrt(S_t m*) [N·s/m]
 };
 
-inline NormalResult normal(const PairCoeffs& p, const ContactGeometry& g, double vn) {
+inline Stiffness stiffness(const PairCoeffs& p, const ContactGeometry& g) {
     const double sqrtRd = std::sqrt(g.rEff * g.overlap);
-    const double sn = 2.0 * p.eStar * sqrtRd;                 // S_n, physics.md §1
-    const double kn = (4.0 / 3.0) * p.eStar * sqrtRd;         // k_n = 4/3 E* sqrt(R* δ)
-    const double gammaN = -2.0 * std::sqrt(5.0 / 6.0) * p.beta * std::sqrt(sn * g.mEff);
-    return {std::max(0.0, kn * g.overlap - gammaN * vn), sn};
+    const double sn = 2.0 * p.eStar * sqrtRd;
+    Stiffness k;
+    k.kn = (2.0 / 3.0) * sn;
+    k.st = 8.0 * p.gStar * sqrtRd;
+    k.gammaN = p.dampFactor * std::sqrt(sn * g.mEff);
+    k.gammaT = k.gammaN * p.tangentDampRatio;  // sqrt(S_t m*) = sqrt(S_n m*) sqrt(S_t/S_n)
+    return k;
 }
 
-/// Tangential force on i. Updates the shear history. |F_t| ≤ μ |F_n| (Coulomb).
-inline Vec3 tangential(const PairCoeffs& p, const ContactGeometry& g, const Vec3& vt, double fn,
+/// Normal force magnitude along n [N], ≥ 0. vn = v_rel · n (negative while approaching).
+inline double normalForce(const Stiffness& k, double overlap, double vn) {
+    return std::max(0.0, k.kn * overlap - k.gammaN * vn);
+}
+
+/// Tangential force on i [N]. Updates the shear history. |F_t| ≤ μ F_n (Coulomb).
+inline Vec3 tangential(const PairCoeffs& p, const Stiffness& k, const Vec3& n, const Vec3& vt, double fn,
                        double dt, ContactHistory& h) {
-    const double st = 8.0 * p.gStar * std::sqrt(g.rEff * g.overlap);  // S_t = k_t, physics.md §1
-    const double gammaT = -2.0 * std::sqrt(5.0 / 6.0) * p.beta * std::sqrt(st * g.mEff);
     // Keep the spring in the current tangent plane: remove the normal part and restore its length, so a
     // rotating contact frame neither creates nor destroys stored elastic energy (as LIGGGHTS does).
-    const Vec3& n = g.normal;
-    const double len0 = h.shear.norm();
-    h.shear -= h.shear.dot(n) * n;
-    const double len1 = h.shear.norm();
-    if (len1 > 0.0) h.shear *= len0 / len1;
+    const double s2 = h.shear.squaredNorm();
+    if (s2 > 0.0) {
+        h.shear -= h.shear.dot(n) * n;
+        const double s2p = h.shear.squaredNorm();
+        if (s2p > 0.0) h.shear *= std::sqrt(s2 / s2p);
+    }
     h.shear += vt * dt;  // s ← s + v_t Δt
     const double fCrit = p.friction * fn;
-    Vec3 fSpring = -st * h.shear;
-    const double fs = fSpring.norm();
-    if (fs > fCrit) {
+    const Vec3 fSpring = -k.st * h.shear;
+    const double fs2 = fSpring.squaredNorm();
+    if (fs2 > fCrit * fCrit) {
         // Sliding: the spring is cut back to the Coulomb limit and carries the whole force; no damping
-        // while sliding (LIGGGHTS convention), so |F_t| = μ|F_n| exactly.
-        const double scale = fs > 0.0 ? fCrit / fs : 0.0;
+        // while sliding (LIGGGHTS convention), so |F_t| = μ F_n exactly.
+        const double scale = fCrit / std::sqrt(fs2);
         h.shear *= scale;
         return fSpring * scale;
     }
-    Vec3 ft = fSpring - gammaT * vt;
-    const double ftn = ft.norm();
-    if (ftn > fCrit && ftn > 0.0) ft *= fCrit / ftn;  // the damped force obeys Coulomb too
+    Vec3 ft = fSpring - k.gammaT * vt;
+    const double ft2 = ft.squaredNorm();
+    if (ft2 > fCrit * fCrit) ft *= fCrit / std::sqrt(ft2);  // the damped force obeys Coulomb too
     return ft;
 }
 

@@ -1,6 +1,7 @@
 #include "contact_models/registry.h"
 
 #include "contact_models/hertz_mindlin_epsd2.h"
+#include "contact_models/hertz_mindlin_model.h"
 #include "sandbox/force_loop.h"
 
 namespace rasp {

@@ -5,9 +5,9 @@
 // Order within a step is fixed (LAMMPS granular style): for each contact, normal → tangential → rolling
 // inside the kernel; particle pairs first, then particle–tool contacts, then gathering per particle.
 //
-// Determinism: pair forces are written to per-entry slots in parallel, then gathered per particle in a
-// fixed order (its own row, then its reverse entries). No atomics, no order that depends on threads, so
-// results are bit-identical for any thread count.
+// Determinism: each particle sums its own row in order; the partner side of each entry goes to a
+// per-entry slot and is gathered per particle in ascending entry order. No atomics, no order that
+// depends on threads, so results are bit-identical for any thread count.
 #include <vector>
 
 #include "contact_models/contact_types.h"
@@ -18,16 +18,17 @@
 namespace rasp {
 
 /// Result slot of one neighbour-list entry.
+/// Result slot of one neighbour-list entry: what the contact does to the partner j (48 bytes).
 struct PairSlot {
-    Vec3 force;    ///< on i [N]
-    Vec3 torqueI;  ///< [N·m]
-    Vec3 torqueJ;  ///< [N·m]
+    Vec3 force;    ///< on i [N] (j receives −force)
+    Vec3 torqueJ;  ///< on j [N·m]
 };
 
 /// Scratch memory reused across steps.
 struct ForceScratch {
     std::vector<PairSlot> slots;
-    std::vector<Aabb> toolBoxes;  ///< world AABB of each mesh tool this step
+    std::vector<Aabb> toolBoxes;     ///< world AABB of each mesh tool this step
+    std::vector<Vec3> planeNormals;  ///< world normal of each plane tool this step
 };
 
 template <class Model>
@@ -35,10 +36,13 @@ void computePairForces(World& w, NeighborList& nl, ForceScratch& s) {
     const int n = int(w.size());
     s.slots.resize(nl.entries());
     const double dt = w.dt;
+    // Row pass: particle i owns its row, so its own side is summed here; the partner's side goes to the
+    // entry's slot (zero for an open contact) and is gathered below.
 #pragma omp parallel for schedule(dynamic, 512) if (n >= kParallelMin)
     for (int i = 0; i < n; ++i) {
         const Vec3 xi = w.x[i];
         const double ri = w.radius[i];
+        Vec3 fi = Vec3::Zero(), ti = Vec3::Zero();
         for (int k = nl.rowStart[i]; k < nl.rowStart[i + 1]; ++k) {
             const int j = nl.partner[k];
             const Vec3 d = xi - w.x[j];
@@ -46,6 +50,7 @@ void computePairForces(World& w, NeighborList& nl, ForceScratch& s) {
             const double dist2 = d.squaredNorm();
             if (dist2 >= rsum * rsum) {
                 nl.touching[k] = 0;  // contact open: history is dropped
+                s.slots[k] = {Vec3::Zero(), Vec3::Zero()};
                 continue;
             }
             if (!nl.touching[k]) {
@@ -66,23 +71,21 @@ void computePairForces(World& w, NeighborList& nl, ForceScratch& s) {
             g.omegaRel = w.omega[i] - w.omega[j];
             const ContactForce f =
                 Model::compute(w.pair(w.material[i], w.material[j]), g, dt, nl.history[k]);
-            s.slots[k] = {f.force, f.torqueI, f.torqueJ};
+            fi += f.force;
+            ti += f.torqueI;
+            s.slots[k] = {f.force, f.torqueJ};
         }
+        w.force[i] = fi;
+        w.torque[i] = ti;
     }
-    // Gather in a fixed order.
+    // Partner side, gathered in a fixed order (ascending entry) for every particle.
 #pragma omp parallel for schedule(static) if (n >= kParallelMin)
     for (int p = 0; p < n; ++p) {
-        Vec3 f = Vec3::Zero(), t = Vec3::Zero();
-        for (int k = nl.rowStart[p]; k < nl.rowStart[p + 1]; ++k) {
-            if (!nl.touching[k]) continue;
-            f += s.slots[k].force;
-            t += s.slots[k].torqueI;
-        }
+        Vec3 f = w.force[p], t = w.torque[p];
         for (int r = nl.revStart[p]; r < nl.revStart[p + 1]; ++r) {
-            const int k = nl.revEntry[r];
-            if (!nl.touching[k]) continue;
-            f -= s.slots[k].force;
-            t += s.slots[k].torqueJ;
+            const PairSlot& sl = s.slots[nl.revEntry[r]];
+            f -= sl.force;
+            t += sl.torqueJ;
         }
         w.force[p] = f;
         w.torque[p] = t;
@@ -118,8 +121,10 @@ void computeToolForces(World& w, ForceScratch& s) {
     const int nt = int(w.tools.size());
     if (nt == 0) return;
     s.toolBoxes.assign(nt, Aabb{});
+    s.planeNormals.assign(nt, Vec3::Zero());
     for (int t = 0; t < nt; ++t) {
         const Tool& tool = w.tools[t];
+        s.planeNormals[t] = tool.pose.rotation * tool.planeNormalLocal;
         if (!tool.collider) continue;
         const Aabb lb = tool.collider->localBounds();
         for (int c = 0; c < 8; ++c) {
@@ -148,8 +153,7 @@ void computeToolForces(World& w, ForceScratch& s) {
                         any = ((w.x[i] - r).array() <= b.hi.array()).all() &&
                               ((w.x[i] + r).array() >= b.lo.array()).all();
                     } else {
-                        const Vec3 nw = tool.pose.rotation * tool.planeNormalLocal;
-                        const double dist = (w.x[i] - tool.pose.origin).dot(nw);
+                        const double dist = (w.x[i] - tool.pose.origin).dot(s.planeNormals[t]);
                         any = dist < w.radius[i] && dist > -w.radius[i];
                     }
                 }
@@ -174,7 +178,7 @@ void computeToolForces(World& w, ForceScratch& s) {
                         h.normal = tool.pose.rotation * h.normal;
                     }
                 } else {
-                    const Vec3 nw = tool.pose.rotation * tool.planeNormalLocal;
+                    const Vec3& nw = s.planeNormals[t];
                     const double dist = (xi - tool.pose.origin).dot(nw);
                     if (dist < ri && dist > -ri) {
                         TriangleHit h;

@@ -89,27 +89,39 @@ public:
         for (const Tool& t : w.tools) toolPvd_.emplace_back(out_ + "/tool_" + t.def.name + ".pvd");
     }
 
-    void start(bool resume, double t) {
+    /// On --resume the series are cut back to what the run had written when the restart was saved:
+    /// entries after its time, and entries at its time unless that is a regular output step (a run that
+    /// ended there wrote a final output that the continued run does not have).
+    void start(bool resume, double t, long long step) {
         const std::string header = "time,tool,fx,fy,fz,tx,ty,tz,samples";
         if (resume) {
-            // Keep what was written up to the restart point, drop rows a later (lost) part of the run wrote.
+            const double tVtk = (vtkEvery_ && step % vtkEvery_ == 0) ? t : std::nextafter(t, -1.0);
             *particlesPvd_ = PvdCollection::load(out_ + "/particles.pvd");
-            particlesPvd_->dropAfter(t);
-            for (auto& p : toolPvd_) { p = PvdCollection::load(p.path()); p.dropAfter(t); }
-            truncateLoads(t);
+            particlesPvd_->dropAfter(tVtk);
+            for (auto& p : toolPvd_) { p = PvdCollection::load(p.path()); p.dropAfter(tVtk); }
+            truncateLoads(t, loadEvery_ && step % loadEvery_ == 0);
+            lastVtkStep_ = step;
         }
         loads_.open(out_ + "/tool_loads.csv", header, !resume);
     }
 
-    void afterStep(bool force) {
+    /// After every step: accumulate the tool loads; write the outputs that are due.
+    void afterStep() {
         const World& w = sim_.world();
         for (size_t t = 0; t < w.tools.size(); ++t) {
             sum_[t].first += w.tools[t].force;
             sum_[t].second += w.tools[t].torque;
         }
         ++samples_;
-        if ((loadEvery_ && w.step % loadEvery_ == 0) || force) writeLoads();
-        if ((vtkEvery_ && w.step % vtkEvery_ == 0) || force) writeVtk();
+        if (loadEvery_ && w.step % loadEvery_ == 0) writeLoads();
+        if (vtkEvery_ && w.step % vtkEvery_ == 0) writeVtk();
+    }
+    /// The state at t = 0.
+    void initialOutput() { writeVtk(); }
+    /// At the end of a run: the last (partial) load interval and the final state.
+    void finalOutput() {
+        writeLoads();
+        writeVtk();
     }
 
     bool restartDue(long long step) const { return restartEvery_ && step % restartEvery_ == 0; }
@@ -207,7 +219,7 @@ private:
         return b.valid() ? std::max(0.6 * (b.hi - b.lo).maxCoeff(), 10 * w.maxRadius()) : 0.05;
     }
 
-    void truncateLoads(double t) {
+    void truncateLoads(double t, bool keepRowsAtT) {
         const std::string path = out_ + "/tool_loads.csv";
         std::ifstream in(path);
         if (!in) return;
@@ -216,7 +228,10 @@ private:
         while (std::getline(in, line)) {
             if (first) { kept += line + "\n"; first = false; continue; }
             if (line.empty()) continue;
-            if (std::strtod(line.c_str(), nullptr) <= t * (1 + 1e-12)) kept += line + "\n";
+            // Rows are written with %.9g: compare at that precision.
+            const double tr = std::strtod(line.c_str(), nullptr);
+            const double tol = 1e-8 * std::max(std::abs(t), 1e-300);
+            if (tr < t - tol || (keepRowsAtT && tr <= t + tol)) kept += line + "\n";
         }
         writeFileAtomic(path, kept);
     }
@@ -281,7 +296,7 @@ int runScene(const RunOptions& opt) {
         if (exp) exp->loadState(parts[1]);
         std::memcpy(&settleTime, parts[2].data(), std::min(parts[2].size(), sizeof settleTime));
         resumedFrom = w.step;
-        out.start(true, w.time);
+        out.start(true, w.time, w.step);
         if (!opt.quiet) std::fprintf(stderr, "[run] resumed from %s (step %lld, t = %.6g s)\n", r.c_str(), w.step, w.time);
     } else {
         if (scene.settle.enabled) {
@@ -299,8 +314,8 @@ int runScene(const RunOptions& opt) {
         } else {
             sim.prepare();
         }
-        out.start(false, 0.0);
-        out.afterStep(true);  // state at t = 0
+        out.start(false, 0.0, 0);
+        out.initialOutput();
     }
 
     auto saveRestart = [&]() {
@@ -332,7 +347,7 @@ int runScene(const RunOptions& opt) {
         sim.step();
         if (exp) exp->afterStep(sim);
         const bool expDone = exp && exp->endsRunWhenFinished() && exp->finished();
-        out.afterStep(w.step == total || expDone);
+        out.afterStep();
         if (expDone) {
             status = "complete (experiment finished)";
             break;
@@ -360,7 +375,6 @@ int runScene(const RunOptions& opt) {
             }
         }
         if (gStopSignal) {
-            out.afterStep(true);
             saveRestart();
             std::fprintf(stderr, "[run] interrupted at step %lld (t = %.6g s); outputs so far are complete.\n"
                                  "[run] resume with: %s\n", w.step, w.time, resumeCmd.c_str());
@@ -372,7 +386,10 @@ int runScene(const RunOptions& opt) {
     const double loopWall = std::chrono::duration<double>(std::chrono::steady_clock::now() - loop0).count();
     const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - wall0).count();
     if (exitCode == 0) {
+        // Restart first: it holds the observers' state as a continued run needs it, before the final
+        // output below resets the load accumulators.
         saveRestart();
+        out.finalOutput();
         out.writeFinalCsv();
     }
 

@@ -28,6 +28,8 @@ PairCoeffs makePairCoeffs(const MaterialDef& a, const MaterialDef& b, const Pair
     c.gStar = 1.0 / (2 * (2 - a.poissonRatio) * (1 + a.poissonRatio) / a.youngsModulus +
                      2 * (2 - b.poissonRatio) * (1 + b.poissonRatio) / b.youngsModulus);
     c.beta = dampingBetaForRestitution(p.restitution);  // for the clamped normal force; 0 for e = 1
+    c.dampFactor = -2.0 * std::sqrt(5.0 / 6.0) * c.beta;
+    c.tangentDampRatio = std::sqrt(4.0 * c.gStar / c.eStar);  // S_t/S_n = 8G*/(2E*)
     c.friction = p.friction;
     c.rollingFriction = p.rollingFriction;
     return c;

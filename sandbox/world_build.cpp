@@ -39,6 +39,11 @@ void addParticle(World& w, const ParticleEntry& e, int mat, int clump) {
     w.clump.push_back(clump);
 }
 
+void truncateParticles(World& w, size_t n) {
+    w.x.resize(n); w.v.resize(n); w.omega.resize(n); w.radius.resize(n); w.mass.resize(n);
+    w.effMass.resize(n); w.invMass.resize(n); w.invInertia.resize(n); w.material.resize(n); w.clump.resize(n);
+}
+
 double drawRadius(const RadiusDist& d, std::mt19937_64& rng) {
     switch (d.kind) {
         case RadiusDist::Kind::Constant: return d.value;
@@ -95,6 +100,7 @@ void fillBox(World& w, const Scene& s, const ParticleGroupDef& g, int mat, size_
         throw InputError(s.file + ": particles." + std::to_string(groupIndex) +
                          ".fill: existing particles are larger than this group's; list larger groups last");
     }
+    const size_t first = w.size();
     double solid = 0;
     int placed = 0;
     long long failures = 0;
@@ -141,6 +147,24 @@ void fillBox(World& w, const Scene& s, const ParticleGroupDef& g, int mat, size_
         solid += 4.0 / 3.0 * kPi * r * r * r;
         ++placed;
     }
+    // Number the new spheres in spatial order (cells of one diameter, z-major): neighbours in space are
+    // then mostly neighbours in memory, which keeps the force loop's partner reads in cache.
+    std::vector<ParticleEntry> placedEntries;
+    for (size_t i = first; i < w.size(); ++i) {
+        ParticleEntry e;
+        e.position = w.x[i];
+        e.velocity = w.v[i];
+        e.radius = w.radius[i];
+        placedEntries.push_back(e);
+    }
+    auto cellOf = [&](const Vec3& p) {
+        return std::array<int64_t, 3>{int64_t(std::floor(p.z() / cell)), int64_t(std::floor(p.y() / cell)),
+                                      int64_t(std::floor(p.x() / cell))};
+    };
+    std::stable_sort(placedEntries.begin(), placedEntries.end(),
+                     [&](const ParticleEntry& a, const ParticleEntry& b) { return cellOf(a.position) < cellOf(b.position); });
+    truncateParticles(w, first);
+    for (const ParticleEntry& e : placedEntries) addParticle(w, e, mat, -1);
 }
 
 std::vector<std::string> splitCsv(const std::string& line) {

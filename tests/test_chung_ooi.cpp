@@ -198,14 +198,18 @@ TEST_CASE("Chung-Ooi test 3: measured restitution equals input e within 0.5% at 
 // impulse is μP; the contact-point slip v_t − R ω changes by 3.5 μ(1+e)v_n (1/m + R²/I = 3.5/m), so the
 // contact slides throughout iff tan θ ≥ 3.5 μ(1+e) (θ* = 32.52° here). Then
 //   e_t = v_t'/v_t = 1 − μ(1+e) cot θ,
-//   ω'  = (5/2) μ(1+e) v cos θ / R  (rolling sense, ω_y > 0 in our axes; physics.md writes it with a
-//         minus sign in Chung & Ooi's clockwise-positive convention),
+//   ω'  = (5/2) μ(1+e) v cos θ / R  in the rolling sense: the friction impulse −J x̂ at the contact point
+//         −R ẑ gives the torque (−R ẑ) × (−J x̂) = +R J ŷ, so ω_y' > 0 in our axes (physics.md writes the
+//         formula with a minus sign, i.e. in a convention where this rolling-sense spin is negative),
 //   contact-point rebound angle: tan θ'_c = (v_t' − R ω')/v_n' = (tan θ − 3.5 μ(1+e))/e   (physics.md),
 //   centre-of-mass rebound angle: tan θ' = v_t'/v_n' = (tan θ − μ(1+e))/e.
 // Tolerance: 1 % on each of these for the grid angles with tan θ ≥ 3.5 μ(1+e) (35°…85°). Below the
 // threshold (5°…30°, sticking regime, where tangential compliance matters) the qualitative claims: the
 // tangential impulse never exceeds the Coulomb value μP, so |ω'| is at most the sliding-limit formula and
 // e_t at least its value (0.1 % slack); and |ω'| grows with θ there (rigid-body sticking: ω' = 5 v_t/(7R)).
+// Known deviation: the torque lever arm c = R − δ/2 (physics.md §1) lowers ω' by ≈ 0.817 δ_max/(2R)
+// (0.23 % at 35°); the contact-point rebound angle, a small difference v_t' − Rω' just above θ*, amplifies
+// that to ≈ 1.7 % at 35° (0.06°).
 TEST_CASE("Chung-Ooi test 4: oblique impacts above tan(theta) = 3.5 mu (1+e) match the rigid-body sliding limits within 1%") {
     const double R = 2.5e-3, V = 3.9, e = 0.98, mu = 0.092;
     const double k = mu * (1 + e);
@@ -256,6 +260,10 @@ TEST_CASE("Chung-Ooi test 4: oblique impacts above tan(theta) = 3.5 mu (1+e) mat
 // must exist (J < 0.99); J ≤ 1 (Coulomb, 0.1 % slack) everywhere and J non-decreasing in v_t.
 // (Tangential compliance lets the slip persist somewhat below v_t* — the spring limit μF_n/k_t ∝ δ shrinks
 // during restitution — so the regime just below v_t* is not asserted.)
+// Known deviation from the rigid-body reference: the engine's torque lever arm is c = R − δ/2
+// (physics.md §1), so ω' falls short of the rigid-body value by ≈ ⟨δ⟩_F/(2R) = 0.817 δ_max/(2R)
+// (Hertz force-weighted mean overlap): 0.26 % for steel, 1.09 % for the soft polyethylene sphere
+// (δ_max/R = 2.7 %), which then exceeds the 1 % tolerance on ω'.
 TEST_CASE("Chung-Ooi test 5: fixed v_n, increasing v_t: sticking-to-sliding transition at v_t = 3.5 mu (1+e) v_n") {
     const double R = 1e-5, vn = 5.0, e = 1.0, mu = 0.3;
     const double k = mu * (1 + e);

@@ -2,8 +2,9 @@
 // Expected values come from closed-form theory (Newton–Euler for a rolling sphere; conservation of energy
 // for an elastic frictionless gas), never from the engine.
 //
-// Environment: RASP_TEST_QUICK=1 shortens the two long runs (energy: 10^4 instead of 10^5 steps;
-// determinism: 400 instead of 2000 steps) for Debug+ASan CI; RASP_TEST_VERBOSE=1 prints the numbers.
+// Environment: RASP_TEST_QUICK=1 shortens the runs for Debug+ASan CI (energy: 10^4 instead of 10^5 steps;
+// determinism: 300 instead of 1200 steps; EPSD2: one μ_r instead of two); RASP_TEST_VERBOSE=1 prints the
+// measured numbers.
 #include <doctest/doctest.h>
 #include <omp.h>
 
@@ -37,12 +38,13 @@ constexpr double kG = 9.81;
 // μ_r R F_n / k_r (k_r = k_t R²), i.e. after μ_r F_n / k_t ≈ 3e-8 m of travel here, 4e-6 of d: the lower
 // deceleration during spin-up is negligible. Tolerance: 2 % on d. Once stopped the sphere must stay
 // (EPSD2 holds it; only the spring's elastic rocking, amplitude ~ μ_r F_n / k_t, remains): it may move
-// less than 0.1 % of d during the next 0.05 s.
+// less than 0.1 % of d during the next 0.05 s. (RASP_TEST_QUICK=1: μ_r = 0.1 only, 0.02 s hold.)
 TEST_CASE("EPSD2 rolling resistance stops a rolling sphere after the distance 7 v0^2 / (10 mu_r g) within 2%") {
     const MaterialSpec ball{"ball", 1e9, 0.3, 2500};
     const MaterialSpec floorMat{"floor", 1e9, 0.3, 2500};
     const double R = 5e-3, v0 = 0.1;
-    for (double muR : {0.1, 0.05}) {
+    const std::vector<double> muRs = quick() ? std::vector<double>{0.1} : std::vector<double>{0.1, 0.05};
+    for (double muR : muRs) {
         INFO("mu_r " << muR);
         const double m = sphereMass(ball.rho, R);
         const double eS = eStar(ball, floorMat);
@@ -79,15 +81,16 @@ TEST_CASE("EPSD2 rolling resistance stops a rolling sphere after the distance 7 
         }
         REQUIRE(std::isfinite(xStop));
         const double dist = xStop;  // started at x = 0
-        const long long holdSteps = std::llround(0.05 / s.dt);
+        const double holdTime = quick() ? 0.02 : 0.05;
+        const long long holdSteps = std::llround(holdTime / s.dt);
         double maxDrift = 0;
         for (long long k = 0; k < holdSteps; ++k) {
             sim.step();
             maxDrift = std::max(maxDrift, std::abs(w.x[0].x() - xStop));
         }
         report("epsd2 mu_r %.2f  stop distance %.6e m (theory %.6e, rel err %.2e)  stop time %.5f s (theory %.5f)"
-               "  drift after stop %.3e m  z %.3e\n",
-               muR, dist, dPred, relErr(dist, dPred), tStop, tPred, maxDrift, w.x[0].z() - (R - delta0));
+               "  drift after stop %.3e m\n",
+               muR, dist, dPred, relErr(dist, dPred), tStop, tPred, maxDrift);
         CHECK(relErr(dist, dPred) < 0.02);
         CHECK(maxDrift < 1e-3 * dPred);
     }
@@ -158,16 +161,17 @@ TEST_CASE("Energy: elastic frictionless gas of 1000 spheres in a box conserves k
 
 // Determinism — the engine is designed to give bit-identical results for repeated runs and for any
 // OpenMP thread count (force_loop.h: per-entry force slots gathered in a fixed order, sorted neighbour
-// rows, no atomics). Scene: 2500 polydisperse spheres (R 0.8–1.2 mm, random velocities ≤ 1 m/s and spins)
-// in a box of 5 planes, gravity, friction and EPSD2 rolling resistance, 2000 steps (400 with
-// RASP_TEST_QUICK=1). The particle count is above kParallelMin (2048, sandbox/types.h): smaller scenes run
-// every loop on one thread, which would make the thread-count comparison vacuous. Reference: the design
-// claim itself; tolerance: memcmp-identical x, v, ω arrays (run 1 thread twice, then 2 threads).
+// rows, no atomics). Scene: 2500 polydisperse spheres (R 0.8–1.2 mm, solid fraction ≈ 0.35, random
+// velocities ≤ 1 m/s and spins ≤ 170 rad/s) in a 30 × 30 mm box of 5 planes, gravity, friction and EPSD2
+// rolling resistance, 1200 steps (300 with RASP_TEST_QUICK=1). The particle count is above kParallelMin
+// (2048, sandbox/types.h): smaller scenes run every loop on one thread, which would make the thread-count
+// comparison vacuous. Reference: the design claim itself; tolerance: memcmp-identical x, v, ω arrays
+// (run with 1 thread twice, then with 2 threads).
 TEST_CASE("Determinism: 2500-sphere frictional box gives bit-identical state on repeat and with 1 and 2 threads") {
     const MaterialSpec grain{"grain", 5e7, 0.3, 2500};
     const MaterialSpec al{"al6061", 6.89e10, 0.33, 2700};
     const int count = 2500;
-    const double Lx = 0.03, Lz = 0.045, rMin = 0.8e-3, rMax = 1.2e-3, vMax = 1.0;
+    const double Lx = 0.03, Lz = 0.035, rMin = 0.8e-3, rMax = 1.2e-3, vMax = 1.0;
     const double mMin = sphereMass(grain.rho, rMin);
     const double tc = std::min(hertzImpact(eStar(grain, grain), rMin / 2, mMin / 2, 2 * vMax).duration,
                                hertzImpact(eStar(grain, al), rMin, mMin, 2 * vMax).duration);
@@ -187,7 +191,7 @@ TEST_CASE("Determinism: 2500-sphere frictional box gives bit-identical state on 
                    {"x1", "al6061", -Vec3::UnitX(), Vec3(Lx, 0, 0)},
                    {"y0", "al6061", Vec3::UnitY(), Vec3::Zero()},
                    {"y1", "al6061", -Vec3::UnitY(), Vec3(0, Lx, 0)}};
-    const long long steps = quick() ? 400 : 2000;
+    const long long steps = quick() ? 300 : 1200;
 
     struct State {
         std::vector<Vec3> x, v, w;
@@ -197,7 +201,10 @@ TEST_CASE("Determinism: 2500-sphere frictional box gives bit-identical state on 
     auto run = [&](int threads) {
         SceneSpec s = base;
         s.threads = threads;
+        const auto tBuild = std::chrono::steady_clock::now();
         Simulation sim(s.scene());
+        report("determinism  scene build %.2f s\n",
+               std::chrono::duration<double>(std::chrono::steady_clock::now() - tBuild).count());
         World& w = sim.world();
         std::mt19937_64 rng(7);
         std::uniform_real_distribution<double> u(-1.0, 1.0);

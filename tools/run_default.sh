@@ -4,7 +4,7 @@ set -euo pipefail
 cd "$(dirname "$0")/.."
 tools/setup_deps.sh
 tools/build.sh build Release
-SCENE=${1:-scenes/default.yaml}
+SCENE=${1:-scenes/drop_test.yaml}
 OUT=${2:-out/default}
 build/sandbox run "$SCENE" -o "$OUT"
 echo "[default] outputs in $OUT (summary.json, particles_final.csv, particles.pvd for ParaView, tool_loads.csv)"

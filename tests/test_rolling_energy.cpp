@@ -3,7 +3,7 @@
 // for an elastic frictionless gas), never from the engine.
 //
 // Environment: RASP_TEST_QUICK=1 shortens the runs for Debug+ASan CI (energy: 10^4 instead of 10^5 steps;
-// determinism: 300 instead of 1200 steps; EPSD2: one μ_r instead of two); RASP_TEST_VERBOSE=1 prints the
+// determinism: 150 instead of 250 steps; EPSD2: one μ_r instead of two); RASP_TEST_VERBOSE=1 prints the
 // measured numbers.
 #include <doctest/doctest.h>
 #include <omp.h>
@@ -163,10 +163,12 @@ TEST_CASE("Energy: elastic frictionless gas of 1000 spheres in a box conserves k
 // OpenMP thread count (force_loop.h: per-entry force slots gathered in a fixed order, sorted neighbour
 // rows, no atomics). Scene: 2500 polydisperse spheres (R 0.8–1.2 mm, solid fraction ≈ 0.35, random
 // velocities ≤ 1 m/s and spins ≤ 170 rad/s) in a 30 × 30 mm box of 5 planes, gravity, friction and EPSD2
-// rolling resistance, 1200 steps (300 with RASP_TEST_QUICK=1). The particle count is above kParallelMin
+// rolling resistance, 250 steps (150 with RASP_TEST_QUICK=1). The particle count is above kParallelMin
 // (2048, sandbox/types.h): smaller scenes run every loop on one thread, which would make the thread-count
-// comparison vacuous. Reference: the design claim itself; tolerance: memcmp-identical x, v, ω arrays
-// (run with 1 thread twice, then with 2 threads).
+// comparison vacuous. The run is kept short because on an oversubscribed machine every OpenMP barrier of
+// the 2-thread run can wait for a time slice (seen: 40 ms per step at load 5 on 2 cores; running the
+// tests with OMP_WAIT_POLICY=passive helps). Reference: the design claim itself; tolerance:
+// memcmp-identical x, v, ω arrays (run with 1 thread twice, then with 2 threads).
 TEST_CASE("Determinism: 2500-sphere frictional box gives bit-identical state on repeat and with 1 and 2 threads") {
     const MaterialSpec grain{"grain", 5e7, 0.3, 2500};
     const MaterialSpec al{"al6061", 6.89e10, 0.33, 2700};
@@ -191,7 +193,7 @@ TEST_CASE("Determinism: 2500-sphere frictional box gives bit-identical state on 
                    {"x1", "al6061", -Vec3::UnitX(), Vec3(Lx, 0, 0)},
                    {"y0", "al6061", Vec3::UnitY(), Vec3::Zero()},
                    {"y1", "al6061", -Vec3::UnitY(), Vec3(0, Lx, 0)}};
-    const long long steps = quick() ? 300 : 1200;
+    const long long steps = quick() ? 150 : 250;
 
     struct State {
         std::vector<Vec3> x, v, w;

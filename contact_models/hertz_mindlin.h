@@ -45,10 +45,11 @@ inline Vec3 tangential(const PairCoeffs& p, const Stiffness& k, const Vec3& n, c
                        double dt, ContactHistory& h) {
     // Keep the spring in the current tangent plane: remove the normal part and restore its length, so a
     // rotating contact frame neither creates nor destroys stored elastic energy (as LIGGGHTS does).
+    const double sn = h.shear.dot(n);
     const double s2 = h.shear.squaredNorm();
-    if (s2 > 0.0) {
-        h.shear -= h.shear.dot(n) * n;
-        const double s2p = h.shear.squaredNorm();
+    if (sn * sn > 1e-16 * s2) {  // below this the length factor rounds to 1: skip the sqrt
+        h.shear -= sn * n;
+        const double s2p = s2 - sn * sn;  // |s − (s·n)n|² for unit n
         if (s2p > 0.0) h.shear *= std::sqrt(s2 / s2p);
     }
     h.shear += vt * dt;  // s ← s + v_t Δt

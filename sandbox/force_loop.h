@@ -5,9 +5,12 @@
 // Order within a step is fixed (LAMMPS granular style): for each contact, normal → tangential → rolling
 // inside the kernel; particle pairs first, then particle–tool contacts, then gathering per particle.
 //
-// Determinism: each particle sums its own row in order; the partner side of each entry goes to a
-// per-entry slot and is gathered per particle in ascending entry order. No atomics, no order that
-// depends on threads, so results are bit-identical for any thread count.
+// Determinism: a particle's force is (its partner-side terms in ascending entry order) + (its own row
+// terms in row order). One thread applies Newton's third law directly, which produces exactly that
+// order; several threads write the partner side to per-entry slots and gather them. No atomics, no
+// order that depends on threads: results are bit-identical for any thread count.
+#include <omp.h>
+
 #include <vector>
 
 #include "contact_models/contact_types.h"
@@ -18,10 +21,12 @@
 namespace rasp {
 
 /// Result slot of one neighbour-list entry.
-/// Result slot of one neighbour-list entry: what the contact does to the partner j (48 bytes).
+/// What one neighbour-list entry does to its partner j (48 bytes). (Storing the slots in reverse-index
+/// order, so the gather reads them contiguously, made the 20k-bed benchmark 7 % slower: the scattered
+/// stores cost more than the scattered loads they replace.)
 struct PairSlot {
-    Vec3 force;    ///< on i [N] (j receives −force)
-    Vec3 torqueJ;  ///< on j [N·m]
+    Vec3 force;    ///< on j [N]
+    Vec3 torque;   ///< on j [N·m]
 };
 
 /// Scratch memory reused across steps.
@@ -34,61 +39,110 @@ struct ForceScratch {
 template <class Model>
 void computePairForces(World& w, NeighborList& nl, ForceScratch& s) {
     const int n = int(w.size());
-    s.slots.resize(nl.entries());
     const double dt = w.dt;
-    // Row pass: particle i owns its row, so its own side is summed here; the partner's side goes to the
-    // entry's slot (zero for an open contact) and is gathered below.
-#pragma omp parallel for schedule(dynamic, 512) if (n >= kParallelMin)
+    // Raw pointers: the compiler cannot prove that the stores below (history, slots, flags) leave the
+    // vectors' internals alone, and would reload every data pointer for every contact.
+    const Vec3* __restrict x = w.x.data();
+    const Vec3* __restrict v = w.v.data();
+    const Vec3* __restrict om = w.omega.data();
+    const double* __restrict rad = w.radius.data();
+    const double* __restrict invM = w.invEffMass.data();
+    const uint16_t* __restrict mat = w.material.data();
+    const PairCoeffs* __restrict pairs = w.pairs.data();
+    const int nMat = w.nMaterials;
+    const int* __restrict rowStart = nl.rowStart.data();
+    const int* __restrict partner = nl.partner.data();
+    char* __restrict touching = nl.touching.data();
+    ContactHistory* __restrict hist = nl.history.data();
+    Vec3* __restrict force = w.force.data();
+    Vec3* __restrict torque = w.torque.data();
+
+    /// The contact of entry k (i, j); false if open.
+    auto contact = [&](int i, int j, int k, ContactForce& f) {
+        const Vec3 d = x[i] - x[j];
+        const double ri = rad[i], rj = rad[j];
+        const double rsum = ri + rj;
+        const double dist2 = d.squaredNorm();
+        if (dist2 >= rsum * rsum) {
+            touching[k] = 0;  // contact open: history is dropped
+            return false;
+        }
+        if (!touching[k]) {
+            hist[k] = ContactHistory{};
+            touching[k] = 1;
+        }
+        const double dist = std::sqrt(dist2);
+        ContactGeometry g;
+        g.normal = d * (1.0 / dist);
+        g.overlap = rsum - dist;
+        g.rEff = ri * rj / rsum;
+        g.mEff = 1.0 / (invM[i] + invM[j]);
+        g.leverI = ri - 0.5 * g.overlap;  // c = r − δ/2 (physics.md §1)
+        g.leverJ = rj - 0.5 * g.overlap;
+        g.vRel = v[i] - v[j] - (g.leverI * om[i] + g.leverJ * om[j]).cross(g.normal);
+        g.omegaRel = om[i] - om[j];
+        f = Model::compute(pairs[size_t(mat[i]) * nMat + mat[j]], g, dt, hist[k]);
+        return true;
+    };
+
+    // Both paths give the same bits: particle p's total is (Σ partner-side terms over its reverse
+    // entries in ascending entry order, from zero) + (Σ its own row terms in row order, from zero).
+    if (n < kParallelMin || omp_get_max_threads() == 1) {
+        // One thread: Newton's third law applied directly. Rows are visited in ascending i and every
+        // partner j > i, so p's reverse entries arrive in ascending entry order before its own row.
+        for (int i = 0; i < n; ++i) {
+            force[i].setZero();
+            torque[i].setZero();
+        }
+        for (int i = 0; i < n; ++i) {
+            Vec3 fi = Vec3::Zero(), ti = Vec3::Zero();
+            ContactForce f;
+            for (int k = rowStart[i]; k < rowStart[i + 1]; ++k) {
+                const int j = partner[k];
+                if (!contact(i, j, k, f)) continue;
+                fi += f.force;
+                ti += f.torqueI;
+                force[j] += -f.force;
+                torque[j] += f.torqueJ;
+            }
+            force[i] += fi;
+            torque[i] += ti;
+        }
+        return;
+    }
+
+    // Threads: each row writes its own sums and, per entry, the partner side to a slot; a second pass
+    // gathers the slots per particle.
+    s.slots.resize(nl.entries());
+    PairSlot* __restrict slots = s.slots.data();
+#pragma omp parallel for schedule(dynamic, 512)
     for (int i = 0; i < n; ++i) {
-        const Vec3 xi = w.x[i];
-        const double ri = w.radius[i];
         Vec3 fi = Vec3::Zero(), ti = Vec3::Zero();
-        for (int k = nl.rowStart[i]; k < nl.rowStart[i + 1]; ++k) {
-            const int j = nl.partner[k];
-            const Vec3 d = xi - w.x[j];
-            const double rsum = ri + w.radius[j];
-            const double dist2 = d.squaredNorm();
-            if (dist2 >= rsum * rsum) {
-                nl.touching[k] = 0;  // contact open: history is dropped
-                s.slots[k] = {Vec3::Zero(), Vec3::Zero()};
+        ContactForce f;
+        for (int k = rowStart[i]; k < rowStart[i + 1]; ++k) {
+            if (!contact(i, partner[k], k, f)) {
+                slots[k] = {Vec3::Zero(), Vec3::Zero()};
                 continue;
             }
-            if (!nl.touching[k]) {
-                nl.history[k] = ContactHistory{};
-                nl.touching[k] = 1;
-            }
-            const double dist = std::sqrt(dist2);
-            ContactGeometry g;
-            g.normal = d / dist;
-            g.overlap = rsum - dist;
-            const double rj = w.radius[j];
-            g.rEff = ri * rj / rsum;
-            const double mi = w.effMass[i], mj = w.effMass[j];
-            g.mEff = mi * mj / (mi + mj);
-            g.leverI = ri - 0.5 * g.overlap;  // c = r − δ/2 (physics.md §1)
-            g.leverJ = rj - 0.5 * g.overlap;
-            g.vRel = w.v[i] - w.v[j] - (g.leverI * w.omega[i] + g.leverJ * w.omega[j]).cross(g.normal);
-            g.omegaRel = w.omega[i] - w.omega[j];
-            const ContactForce f =
-                Model::compute(w.pair(w.material[i], w.material[j]), g, dt, nl.history[k]);
             fi += f.force;
             ti += f.torqueI;
-            s.slots[k] = {f.force, f.torqueJ};
+            slots[k] = {-f.force, f.torqueJ};
         }
-        w.force[i] = fi;
-        w.torque[i] = ti;
+        force[i] = fi;
+        torque[i] = ti;
     }
-    // Partner side, gathered in a fixed order (ascending entry) for every particle.
-#pragma omp parallel for schedule(static) if (n >= kParallelMin)
+    const int* __restrict revStart = nl.revStart.data();
+    const int* __restrict revEntry = nl.revEntry.data();
+#pragma omp parallel for schedule(static)
     for (int p = 0; p < n; ++p) {
-        Vec3 f = w.force[p], t = w.torque[p];
-        for (int r = nl.revStart[p]; r < nl.revStart[p + 1]; ++r) {
-            const PairSlot& sl = s.slots[nl.revEntry[r]];
-            f -= sl.force;
-            t += sl.torqueJ;
+        Vec3 f = Vec3::Zero(), t = Vec3::Zero();
+        for (int r = revStart[p]; r < revStart[p + 1]; ++r) {
+            const PairSlot& sl = slots[revEntry[r]];
+            f += sl.force;
+            t += sl.torque;
         }
-        w.force[p] = f;
-        w.torque[p] = t;
+        force[p] = f + force[p];
+        torque[p] = t + torque[p];
     }
 }
 
@@ -207,7 +261,9 @@ void computeToolForces(World& w, ForceScratch& s) {
                     g.mEff = w.effMass[i];
                     g.leverI = ri - 0.5 * h.overlap;
                     g.leverJ = 0;
-                    c.point = xi - g.leverI * g.normal;
+                    // The tool's side of the contact is its surface point (a rigid tool does not deform);
+                    // the sphere's material point is at its lever arm r − δ/2 (physics.md §1).
+                    c.point = h.point;
                     g.vRel = w.v[i] - g.leverI * w.omega[i].cross(g.normal) - tool.pose.surfaceVelocity(c.point);
                     g.omegaRel = w.omega[i] - tool.pose.omega;
                     const ContactForce f = Model::compute(w.pair(w.material[i], tool.material), g, dt, c.history);

@@ -11,12 +11,14 @@
 namespace {
 const char* kUsage =
     "usage: sandbox run SCENE.yaml -o OUT [--set key.path=value]... [--resume] [--quiet]\n"
+    "       sandbox check SCENE.yaml [--set key.path=value]...\n"
     "       sandbox version\n"
     "\n"
     "run      run a scene; writes summary.json, particles_final.csv, VTK series (particles.pvd,\n"
     "         tool_NAME.pvd), tool_loads.csv and restart files into OUT\n"
     "--set    override any scene key, e.g. --set time.duration=0.1 --set tools.0.motion.rotation.rpm=1000\n"
-    "--resume continue from the newest restart file in OUT/restart (same scene and --set options)\n";
+    "--resume continue from the newest restart file in OUT/restart (same scene and --set options)\n"
+    "check    validate a scene, build its world and print particle count and time-step limits\n";
 
 int usage(const char* why) {
     if (why) std::fprintf(stderr, "sandbox: %s\n\n", why);
@@ -37,6 +39,18 @@ int main(int argc, char** argv) {
         if (cmd == "version") {
             std::printf("rasp-dem %s\n", RASP_GIT_VERSION);
             return 0;
+        }
+        if (cmd == "check") {
+            std::string scene;
+            std::vector<std::string> sets;
+            for (int a = 2; a < argc; ++a) {
+                const std::string s = argv[a];
+                if (s == "--set" && a + 1 < argc) sets.push_back(argv[++a]);
+                else if (scene.empty() && s[0] != '-') scene = s;
+                else return usage(("unexpected argument '" + s + "'").c_str());
+            }
+            if (scene.empty()) return usage("check needs a scene file");
+            return rasp::checkScene(scene, sets);
         }
         if (cmd == "run") {
             rasp::RunOptions o;

@@ -67,6 +67,21 @@ std::string latestRestart(const std::string& dir) {
     return best.empty() ? "" : dir + "/" + best;
 }
 
+/// Removes files in dir whose names start with prefix and end with suffix (our own earlier outputs).
+void removeOwnFiles(const std::string& dir, const std::string& prefix, const std::string& suffix) {
+    if (DIR* d = opendir(dir.c_str())) {
+        std::vector<std::string> names;
+        while (dirent* e = readdir(d)) {
+            const std::string n = e->d_name;
+            if (n.size() > prefix.size() + suffix.size() && n.rfind(prefix, 0) == 0 &&
+                n.compare(n.size() - suffix.size(), suffix.size(), suffix) == 0)
+                names.push_back(n);
+        }
+        closedir(d);
+        for (const auto& n : names) std::remove((dir + "/" + n).c_str());
+    }
+}
+
 long peakRssMiB() {
     rusage u{};
     getrusage(RUSAGE_SELF, &u);
@@ -314,6 +329,10 @@ int runScene(const RunOptions& opt) {
         } else {
             sim.prepare();
         }
+        // A fresh run replaces an earlier run's series and restarts in OUT (a stale restart with a later
+        // step would otherwise be picked by a later --resume).
+        removeOwnFiles(restartDir, "restart_", ".bin");
+        removeOwnFiles(opt.outDir + "/vtk", "", ".vtp");
         out.start(false, 0.0, 0);
         out.initialOutput();
     }
@@ -431,6 +450,21 @@ int runScene(const RunOptions& opt) {
         std::fprintf(stderr, "[run] done: %lld steps, %zu particles, %.2f s wall, %.3e particle-steps/s -> %s\n",
                      w.step - firstStep, w.size(), wall, j["particle_steps_per_second"].asDouble(), opt.outDir.c_str());
     return exitCode;
+}
+
+int checkScene(const std::string& scenePath, const std::vector<std::string>& overrides) {
+    const Scene scene = loadScene(scenePath, overrides);
+    Simulation sim(scene);
+    const World& w = sim.world();
+    const TimeStepLimits lim = computeTimeStepLimits(scene, w);
+    std::printf("%s: valid\n", scene.file.c_str());
+    std::printf("  particles %zu, clumps %zu, tools %zu, materials %d, contact model %s\n", w.size(), w.clumps.size(),
+                w.tools.size(), w.nMaterials, scene.contactModel.c_str());
+    std::printf("  dt %.4g s; Rayleigh time %.4g s (%s); Hertz contact time %.4g s at %.3g m/s (%s)\n", w.dt,
+                lim.rayleigh, lim.rayleighWhat.c_str(), lim.hertz < 1e300 ? lim.hertz : 0.0, lim.impactSpeed,
+                lim.hertzWhat.c_str());
+    std::printf("  safe dt <= %.4g s; %lld steps for %.4g s\n", lim.safeDt, sim.stepsTotal(), scene.time.duration);
+    return 0;
 }
 
 }  // namespace rasp

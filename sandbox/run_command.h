@@ -16,4 +16,7 @@ struct RunOptions {
 /// and restart files into outDir. Returns the process exit code (0 ok, 130 interrupted).
 int runScene(const RunOptions& opt);
 
+/// `sandbox check`: validates the scene, builds the world (dt checked) and prints a short report.
+int checkScene(const std::string& scenePath, const std::vector<std::string>& overrides);
+
 }  // namespace rasp

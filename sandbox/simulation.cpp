@@ -57,12 +57,14 @@ void Simulation::updateTools(double t) {
 
 void Simulation::prepare() {
     updateTools(settling_ ? 0.0 : world_.time);
+    rebuildDue_ = neighbors_.needsRebuild(world_.x);
     computeForces();
 }
 
 void Simulation::computeForces() {
     World& w = world_;
-    if (neighbors_.needsRebuild(w.x)) neighbors_.build(w.x, w.radius, w.clump);
+    if (rebuildDue_) neighbors_.build(w.x, w.radius, w.clump);
+    rebuildDue_ = false;
     model_->pairForces(w, neighbors_, scratch_);
     model_->toolForces(w, scratch_);
     const int n = int(w.size());
@@ -95,22 +97,6 @@ void Simulation::kick(double h) {
     syncClumpMembers();
 }
 
-void Simulation::drift(double h) {
-    World& w = world_;
-    const int n = int(w.size());
-#pragma omp parallel for schedule(static) if (n >= kParallelMin)
-    for (int i = 0; i < n; ++i)
-        if (w.clump[i] < 0) w.x[i] += h * w.v[i];
-    for (Clump& c : w.clumps) {
-        c.x += h * c.v;
-        // Rotate by ω h (exponential map), ω from the angular momentum at the half step.
-        const Vec3 om = c.omega();
-        const double a = om.norm() * h;
-        if (a > 0) c.q = (Quat(Eigen::AngleAxisd(a, om.normalized())) * c.q).normalized();
-    }
-    syncClumpMembers();
-}
-
 void Simulation::syncClumpMembers() {
     World& w = world_;
     for (const Clump& c : w.clumps) {
@@ -129,14 +115,46 @@ void Simulation::syncClumpMembers() {
 void Simulation::step() {
     World& w = world_;
     const double dt = w.dt;
-    kick(0.5 * dt);
-    drift(dt);
+    kickDrift(0.5 * dt, dt);
     const long long next = w.step + 1;
     updateTools(settling_ ? 0.0 : double(next) * dt);
     computeForces();
     kick(0.5 * dt);
     w.step = next;
     w.time = double(next) * dt;  // t = step · dt, no accumulated round-off
+}
+
+void Simulation::kickDrift(double h, double dt) {
+    // The first half kick and the drift in one pass over the arrays; the same pass finds whether any
+    // particle moved more than skin/2 since the neighbour list was built.
+    World& w = world_;
+    const int n = int(w.size());
+    const bool haveList = neighbors_.xAtBuild.size() == w.size();
+    const double lim2 = 0.25 * neighbors_.skin() * neighbors_.skin();
+    int moved = haveList ? 0 : 1;
+#pragma omp parallel for schedule(static) reduction(| : moved) if (n >= kParallelMin)
+    for (int i = 0; i < n; ++i) {
+        if (w.clump[i] >= 0) continue;
+        w.v[i] += h * w.invMass[i] * w.force[i];
+        w.omega[i] += h * w.invInertia[i] * w.torque[i];
+        w.x[i] += dt * w.v[i];
+        if (haveList && (w.x[i] - neighbors_.xAtBuild[i]).squaredNorm() > lim2) moved |= 1;
+    }
+    for (Clump& c : w.clumps) {
+        c.v += (h / c.mass) * c.force;
+        c.angularMomentum += h * c.torque;
+        c.x += dt * c.v;
+        // Rotate by ω dt (exponential map), ω from the angular momentum at the half step.
+        const Vec3 om = c.omega();
+        const double a = om.norm() * dt;
+        if (a > 0) c.q = (Quat(Eigen::AngleAxisd(a, om.normalized())) * c.q).normalized();
+    }
+    syncClumpMembers();
+    if (haveList)
+        for (const Clump& c : w.clumps)
+            for (int m : c.members)
+                if ((w.x[m] - neighbors_.xAtBuild[m]).squaredNorm() > lim2) moved = 1;
+    rebuildDue_ = moved != 0;
 }
 
 double Simulation::settle(const std::function<void(double, double)>& progress) {
@@ -207,8 +225,8 @@ double Simulation::elasticEnergy() const {
             e += 8.0 / 15.0 * w.pair(w.material[i], w.material[j]).eStar * std::sqrt(rEff) * std::pow(d, 2.5);
         }
         for (const ToolContact& c : w.toolContacts[i]) {
-            // overlap from the stored point: |x − p| = r − δ/2
-            const double d = 2.0 * (w.radius[i] - (w.x[i] - c.point).norm());
+            // overlap from the stored surface point: |x − p| = r − δ
+            const double d = w.radius[i] - (w.x[i] - c.point).norm();
             if (d <= 0) continue;
             e += 8.0 / 15.0 * w.pair(w.material[i], w.tools[c.tool].material).eStar * std::sqrt(w.radius[i]) *
                  std::pow(d, 2.5);

@@ -49,7 +49,7 @@ private:
     void updateTools(double t);
     void computeForces();
     void kick(double h);
-    void drift(double h);
+    void kickDrift(double h, double dt);
     void syncClumpMembers();
 
     Scene scene_;
@@ -58,6 +58,7 @@ private:
     ForceScratch scratch_;
     const ContactModelEntry* model_ = nullptr;
     bool settling_ = false;
+    bool rebuildDue_ = false;  ///< set by kickDrift: a particle left its skin
 };
 
 }  // namespace rasp

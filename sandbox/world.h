@@ -20,7 +20,7 @@ struct ToolContact {
     bool active = false;     ///< touched this step
     ContactHistory history;
     Vec3 normal = Vec3::Zero();  ///< last contact normal (tool → particle), for history hand-over
-    Vec3 point = Vec3::Zero();   ///< contact point, world [m]
+    Vec3 point = Vec3::Zero();   ///< contact point on the tool surface, world [m]
     Vec3 force = Vec3::Zero();   ///< force on the particle this step [N]
     Vec3 couple = Vec3::Zero();  ///< pure couple on the tool (rolling resistance) [N·m]
 };
@@ -48,6 +48,7 @@ struct World {
     std::vector<double> radius;        ///< [m]
     std::vector<double> mass;          ///< [kg] of the sphere itself
     std::vector<double> effMass;       ///< mass used in m* (clump mass for clump members) [kg]
+    std::vector<double> invEffMass;    ///< 1/effMass, so m* = 1/(1/m_i + 1/m_j) costs one division [1/kg]
     std::vector<double> invMass;       ///< 1/m [1/kg]
     std::vector<double> invInertia;    ///< 1/I, I = 2/5 m r² [1/(kg·m²)]
     std::vector<uint16_t> material;

@@ -311,6 +311,8 @@ World buildWorld(const Scene& s) {
         }
     }
     const size_t n = w.size();
+    w.invEffMass.resize(n);
+    for (size_t i = 0; i < n; ++i) w.invEffMass[i] = 1.0 / w.effMass[i];
     w.force.assign(n, Vec3::Zero());
     w.torque.assign(n, Vec3::Zero());
     w.toolContacts.assign(n, {});

@@ -149,6 +149,12 @@ struct HertzImpact {
     double forceMax;  ///< (4/3) E* sqrt(R*) δ_max^(3/2) [N]
     double duration;  ///< 2.8683 (m*² / (R* E*² V))^(1/5) [s]
 };
+/// Force-weighted mean overlap of an elastic Hertz impact in units of δ_max:
+/// κ = ∫F δ dt / (δ_max ∫F dt) = 0.8176, by quadrature of the Hertz impact (x'' = −x^{3/2}) in the
+/// turning-point substitution x = x_max (1 − s²). A torque lever c = R − δ/2 therefore transmits on
+/// average (1 − κ δ_max/(2R)) of the rigid-body (lever R) angular impulse.
+constexpr double kHertzMeanOverlapFraction = 0.8176;
+
 inline HertzImpact hertzImpact(double eS, double rS, double mS, double V) {
     HertzImpact h;
     h.deltaMax = std::pow(15.0 * mS * V * V / (16.0 * eS * std::sqrt(rS)), 0.4);

@@ -207,9 +207,12 @@ TEST_CASE("Chung-Ooi test 3: measured restitution equals input e within 0.5% at 
 // threshold (5°…30°, sticking regime, where tangential compliance matters) the qualitative claims: the
 // tangential impulse never exceeds the Coulomb value μP, so |ω'| is at most the sliding-limit formula and
 // e_t at least its value (0.1 % slack); and |ω'| grows with θ there (rigid-body sticking: ω' = 5 v_t/(7R)).
-// Known deviation: the torque lever arm c = R − δ/2 (physics.md §1) lowers ω' by ≈ 0.817 δ_max/(2R)
-// (0.23 % at 35°); the contact-point rebound angle, a small difference v_t' − Rω' just above θ*, amplifies
-// that to ≈ 1.7 % at 35° (0.06°).
+// Finite overlap: the engine's torque lever arm is c = R − δ/2 (physics.md §1), so ω' is the rigid-body
+// value times (1 − κ δ_max/(2R)), κ = 0.8176 the force-weighted mean overlap of a Hertz impact
+// (physics_harness.h), δ_max from Hertz theory at v_n: −0.23 % at 35°. The contact-point rebound angle, a
+// small difference v_t' − Rω' just above θ*, amplifies that to 1.7 % at 35°, so the reference for ω' and
+// for the contact-point angle carries this analytic correction; ω' is also checked against the pure
+// rigid-body value (1 %).
 TEST_CASE("Chung-Ooi test 4: oblique impacts above tan(theta) = 3.5 mu (1+e) match the rigid-body sliding limits within 1%") {
     const double R = 2.5e-3, V = 3.9, e = 0.98, mu = 0.092;
     const double k = mu * (1 + e);
@@ -227,7 +230,11 @@ TEST_CASE("Chung-Ooi test 4: oblique impacts above tan(theta) = 3.5 mu (1+e) mat
         const double reboundCom = std::atan(p.v1.x() / p.v1.z());
         const double etLim = 1 - k / std::tan(th);
         const double omLim = 2.5 * k * vn / R;
-        const double reboundCLim = std::atan((std::tan(th) - tanThreshold) / e);
+        const double reboundCLimRigid = std::atan((std::tan(th) - tanThreshold) / e);
+        const double mS = sphereMass(kAlOxide.rho, R);
+        const double dMax = hertzImpact(eStar(kAlOxide, kAlAlloyT4), R, mS, vn).deltaMax;
+        const double omLimLever = omLim * (1 - kHertzMeanOverlapFraction * dMax / (2 * R));
+        const double reboundCLim = std::atan((vt * etLim - R * omLimLever) / (e * vn));
         const double reboundComLim = std::atan((std::tan(th) - k) / e);
         const bool sliding = std::tan(th) >= tanThreshold;
         report("test4 theta %2d %s  e_t %.5f (lim %.5f)  w' %.3f (lim %.3f) rad/s  rebound_c %.3f (lim %.3f) deg"
@@ -237,7 +244,9 @@ TEST_CASE("Chung-Ooi test 4: oblique impacts above tan(theta) = 3.5 mu (1+e) mat
         if (sliding) {
             CHECK(relErr(et, etLim) < 0.01);
             CHECK(relErr(om, omLim) < 0.01);
+            CHECK(relErr(om, omLimLever) < 0.01);
             CHECK(relErr(reboundC, reboundCLim) < 0.01);
+            CHECK(relErr(reboundC, reboundCLimRigid) < 0.02);  // the rigid-body limit, lever R
             CHECK(relErr(reboundCom, reboundComLim) < 0.01);
         } else {
             // Coulomb bound on the tangential impulse, 0.1 % slack as in tests 5–7. (Not strict: with
@@ -260,10 +269,10 @@ TEST_CASE("Chung-Ooi test 4: oblique impacts above tan(theta) = 3.5 mu (1+e) mat
 // must exist (J < 0.99); J ≤ 1 (Coulomb, 0.1 % slack) everywhere and J non-decreasing in v_t.
 // (Tangential compliance lets the slip persist somewhat below v_t* — the spring limit μF_n/k_t ∝ δ shrinks
 // during restitution — so the regime just below v_t* is not asserted.)
-// Known deviation from the rigid-body reference: the engine's torque lever arm is c = R − δ/2
-// (physics.md §1), so ω' falls short of the rigid-body value by ≈ ⟨δ⟩_F/(2R) = 0.817 δ_max/(2R)
-// (Hertz force-weighted mean overlap): 0.26 % for steel, 1.09 % for the soft polyethylene sphere
-// (δ_max/R = 2.7 %), which then exceeds the 1 % tolerance on ω'.
+// Finite overlap: the engine's torque lever arm is c = R − δ/2 (physics.md §1), so ω' falls short of the
+// rigid-body value by κ δ_max/(2R), κ = 0.8176 (Hertz force-weighted mean overlap, physics_harness.h):
+// 0.26 % for steel, 1.09 % for the soft polyethylene sphere (δ_max/R = 2.7 %). The reference for ω'
+// carries this analytic correction (δ_max from Hertz theory at v_n).
 TEST_CASE("Chung-Ooi test 5: fixed v_n, increasing v_t: sticking-to-sliding transition at v_t = 3.5 mu (1+e) v_n") {
     const double R = 1e-5, vn = 5.0, e = 1.0, mu = 0.3;
     const double k = mu * (1 + e);
@@ -284,7 +293,8 @@ TEST_CASE("Chung-Ooi test 5: fixed v_n, increasing v_t: sticking-to-sliding tran
             jPrev = J;
             if (vt >= vtStar) {
                 CHECK(relErr(J, 1.0) < 0.01);
-                CHECK(relErr(jOmega, 1.0) < 0.01);
+                const double dMax = hertzImpact(eStar(m, rigidWallFor(m)), R, sphereMass(m.rho, R), vn).deltaMax;
+                CHECK(relErr(jOmega, 1.0 - kHertzMeanOverlapFraction * dMax / (2 * R)) < 0.01);
                 CHECK(relErr(et, 1 - k * vn / vt) < 0.01);
             }
             if (vt <= 0.6 * vtStar) CHECK(J < 0.99);

@@ -23,7 +23,7 @@ std::string podBlob(const T& v) { return std::string(reinterpret_cast<const char
 template <class T>
 void podLoad(T& v, const std::string& b) {
     if (b.size() != sizeof(T)) throw InputError("restart file: experiment state has the wrong size");
-    std::memcpy(&v, b.data(), sizeof(T));
+    std::memcpy(static_cast<void*>(&v), b.data(), sizeof(T));  // plain data: ints, doubles, Vec3
 }
 
 /// Drop test: the particle's normal velocity just before the first contact with the plate (v) and just

@@ -247,7 +247,7 @@ struct Out {
     template <class T>
     void vec(const std::vector<T>& v) {
         pod(uint64_t(v.size()));
-        buf.append(reinterpret_cast<const char*>(v.data()), v.size() * sizeof(T));
+        if (!v.empty()) buf.append(reinterpret_cast<const char*>(v.data()), v.size() * sizeof(T));
     }
     void str(const std::string& s) { pod(uint64_t(s.size())); buf += s; }
 };
@@ -267,7 +267,7 @@ struct In {
         pod(n);
         need(n * sizeof(T));
         v.resize(n);
-        std::memcpy(static_cast<void*>(v.data()), buf.data() + pos, n * sizeof(T));
+        if (n > 0) std::memcpy(static_cast<void*>(v.data()), buf.data() + pos, n * sizeof(T));
         pos += n * sizeof(T);
     }
     void str(std::string& s) { uint64_t n = 0; pod(n); need(n); s.assign(buf, pos, n); pos += n; }

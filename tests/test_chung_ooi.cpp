@@ -17,29 +17,12 @@
 #include <string>
 #include <vector>
 
-#include "tests/physics_harness.h"
+#include "tests/chung_ooi_cases.h"
 
 using namespace rasp;
 using namespace rasp::phys;
 
 namespace {
-
-constexpr double kRigidFactor = 1e4;  // E_wall / E_sphere for a "rigid" plane
-
-MaterialSpec rigidWallFor(const MaterialSpec& m) { return {"rigid_wall", kRigidFactor * m.E, m.nu, m.rho}; }
-
-// Chung & Ooi (2011) Table / physics.md §3 materials.
-const MaterialSpec kGlass{"glass", 4.8e10, 0.20, 2800};
-const MaterialSpec kLimestone{"limestone", 2.0e10, 0.25, 2500};
-const MaterialSpec kAlAlloy{"al_alloy", 7.0e10, 0.30, 2699};
-const MaterialSpec kMgAlloy{"mg_alloy", 4.0e10, 0.35, 1800};
-const MaterialSpec kAlOxide{"al_oxide", 3.8e11, 0.23, 4000};
-const MaterialSpec kCastIron{"cast_iron", 1.0e11, 0.25, 7000};
-const MaterialSpec kAlAlloyT4{"al_alloy", 7.0e10, 0.33, 2700};  // test 4 plane (Kharaz et al. 2001 anvil)
-const MaterialSpec kSteel{"steel", 2.08e11, 0.30, 7850};
-const MaterialSpec kPolyethylene{"polyethylene", 1.0e9, 0.40, 1400};
-const MaterialSpec kNylon{"nylon", 2.5e9, 0.40, 1000};
-const MaterialSpec kCopper{"copper", 1.2e11, 0.35, 8900};
 
 /// Result of one sphere–plane impact: the record and the state after separation.
 struct PlaneImpact {
@@ -53,17 +36,8 @@ struct PlaneImpact {
 /// dt resolves the Hertz contact time at the normal speed with `stepsPerContact` steps.
 PlaneImpact impactOnPlane(const MaterialSpec& sphere, const MaterialSpec& wall, double e, double mu, double R,
                           const Vec3& v0, const Vec3& w0, int stepsPerContact = 1000) {
-    const double vn = -v0.z();
-    REQUIRE(vn > 0);
-    const HertzImpact h = hertzImpact(eStar(sphere, wall), R, sphereMass(sphere.rho, R), vn);
-    SceneSpec s;
-    s.dt = h.duration / stepsPerContact;
-    s.impactSpeed = vn;
-    s.materials = {sphere, wall};
-    s.pairs = {{sphere.name, sphere.name, e, mu, 0.0}, {sphere.name, wall.name, e, mu, 0.0}};
-    const double gap = 3.0 * vn * s.dt;  // contact after three steps
-    s.groups = {{sphere.name, {{Vec3(0, 0, R + gap), v0, w0, R}}}};
-    s.planes = {{"wall", wall.name, Vec3::UnitZ(), Vec3::Zero()}};
+    REQUIRE(-v0.z() > 0);
+    const SceneSpec s = planeSpec(sphere, wall, e, mu, R, v0, w0, stepsPerContact);
     Simulation sim(s.scene());
     const World& w = sim.world();
     PlaneImpact out;
@@ -87,18 +61,7 @@ struct PairImpact {
 
 PairImpact impactOfPair(const MaterialSpec& m, double e, double mu, double R, double vEach, const Vec3& wEach,
                         int stepsPerContact = 1000) {
-    const double vRel = 2.0 * vEach;
-    const double mass = sphereMass(m.rho, R);
-    const HertzImpact h = hertzImpact(eStar(m, m), R / 2, mass / 2, vRel);
-    SceneSpec s;
-    s.dt = h.duration / stepsPerContact;
-    s.impactSpeed = vRel;
-    s.materials = {m};
-    s.pairs = {{m.name, m.name, e, mu, 0.0}};
-    const double gap = 3.0 * vRel * s.dt;
-    s.groups = {{m.name,
-                 {{Vec3(0, 0, -(R + gap / 2)), Vec3(0, 0, vEach), wEach, R},
-                  {Vec3(0, 0, R + gap / 2), Vec3(0, 0, -vEach), wEach, R}}}};
+    const SceneSpec s = pairSpec(m, e, mu, R, vEach, wEach, stepsPerContact);
     Simulation sim(s.scene());
     const World& w = sim.world();
     PairImpact out;

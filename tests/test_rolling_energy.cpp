@@ -101,7 +101,7 @@ TEST_CASE("EPSD2 rolling resistance stops a rolling sphere after the distance 7 
 // with no dissipative force the total energy is conserved (Hertz is conservative: U = 8/15 E* sqrt(R*)
 // δ^(5/2)); velocity Verlet is symplectic, so its energy error stays bounded (Hairer, Lubich & Wanner 2006).
 // dt = t_c(1 m/s)/100. Tolerance: kinetic + elastic energy within 0.1 % of its initial value at every
-// sample (every 100 steps) over 10^5 steps (10^4 with RASP_TEST_QUICK=1).
+// sample (every 100 steps) over 10^5 steps (2 000 with RASP_TEST_QUICK=1, the sanitizer run).
 TEST_CASE("Energy: elastic frictionless gas of 1000 spheres in a box conserves kinetic + elastic energy to 0.1%") {
     const MaterialSpec grain{"grain", 1e7, 0.3, 2500};
     const MaterialSpec wallMat{"wall", 1e7, 0.3, 2500};
@@ -136,7 +136,7 @@ TEST_CASE("Energy: elastic frictionless gas of 1000 spheres in a box conserves k
     Simulation sim(s.scene());
     REQUIRE(sim.world().size() == 1000);
     sim.prepare();
-    const long long steps = quick() ? 10000 : 100000;
+    const long long steps = quick() ? 2000 : 100000;
     const double e0 = sim.kineticEnergy() + sim.elasticEnergy();
     double maxDev = 0, maxElastic = 0;
     for (long long k = 1; k <= steps; ++k) {

@@ -172,7 +172,7 @@ TEST_CASE("scene error: negative radius") {
     CHECK(errorOf(clump) == at(clump, "radius: -1") + " (clumps.0.spheres.1.radius): expected a value > 0, found -1");
 }
 
-TEST_CASE("scene error: restitution outside (0, 1]") {
+TEST_CASE("scene error: restitution of 0 or above 1 is rejected") {
     for (const std::string bad : {"0", "1.2"}) {
         CAPTURE(bad);
         const std::string text = with("restitution: 0.5", "restitution: " + bad);

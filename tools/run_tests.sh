@@ -9,6 +9,8 @@ tools/build.sh build Release
 # Tests run two at a time, one OpenMP thread each (tests that check thread-count independence set
 # their own thread count): two 2-thread processes on 2 cores would spin against each other.
 export OMP_NUM_THREADS=1
+# Threads that must wait sleep instead of spinning (the determinism test runs 2 threads beside others).
+export OMP_WAIT_POLICY=passive
 (cd build && ctest --output-on-failure -j"$(nproc)")
 tools/build.sh build-asan Debug -DRASP_SANITIZE=ON
 (cd build-asan && RASP_TEST_QUICK=1 ASAN_OPTIONS=detect_leaks=1 UBSAN_OPTIONS=print_stacktrace=1:halt_on_error=1 \

@@ -6,25 +6,32 @@
 
 namespace rasp {
 
+/// Hertz–Mindlin forces, with or without EPSD2 rolling resistance (shared by the two registered models).
+template <bool kRolling>
+[[gnu::always_inline]] inline ContactForce hertzMindlinContact(const PairCoeffs& p, const ContactGeometry& g,
+                                                               double dt, ContactHistory& h) {
+    const Vec3& n = g.normal;
+    const double vn = g.vRel.dot(n);
+    const Vec3 vt = g.vRel - vn * n;
+    const auto k = hertz_mindlin::stiffness(p, g);
+    const double fn = hertz_mindlin::normalForce(k, g.overlap, vn);
+    const Vec3 ft = hertz_mindlin::tangential(p, k, n, vt, fn, dt, h);
+    const Vec3 mr = kRolling ? epsd2::rollingTorque(p, g, k.st, fn, dt, h) : Vec3(Vec3::Zero());
+    ContactForce out;
+    out.force = fn * n + ft;
+    const Vec3 nxft = n.cross(ft);
+    out.torqueI = -g.leverI * nxft + mr;  // τ_i = −c_i n × F_t − M_r
+    out.torqueJ = -g.leverJ * nxft - mr;  // τ_j = −c_j n × F_t + M_r
+    out.coupleJ = -mr;
+    out.normalForce = fn;
+    return out;
+}
+
 struct HertzMindlinEpsd2 {
     static constexpr const char* name = "hertz_mindlin_epsd2";
     [[gnu::always_inline]] static inline ContactForce compute(const PairCoeffs& p, const ContactGeometry& g,
                                                               double dt, ContactHistory& h) {
-        const Vec3& n = g.normal;
-        const double vn = g.vRel.dot(n);
-        const Vec3 vt = g.vRel - vn * n;
-        const auto k = hertz_mindlin::stiffness(p, g);
-        const double fn = hertz_mindlin::normalForce(k, g.overlap, vn);
-        const Vec3 ft = hertz_mindlin::tangential(p, k, n, vt, fn, dt, h);
-        const Vec3 mr = epsd2::rollingTorque(p, g, k.st, fn, dt, h);
-        ContactForce out;
-        out.force = fn * n + ft;
-        const Vec3 nxft = n.cross(ft);
-        out.torqueI = -g.leverI * nxft + mr;  // τ_i = −c_i n × F_t − M_r
-        out.torqueJ = -g.leverJ * nxft - mr;  // τ_j = −c_j n × F_t + M_r
-        out.coupleJ = -mr;
-        out.normalForce = fn;
-        return out;
+        return hertzMindlinContact<true>(p, g, dt, h);
     }
 };
 

@@ -56,7 +56,7 @@ void NeighborList::build(const std::vector<Vec3>& x, const std::vector<double>& 
 
     // Candidate rows in parallel, each row sorted; then concatenated in i order.
     std::vector<std::vector<int>> rows(n);
-#pragma omp parallel if (n >= size_t(kParallelMin))
+#pragma omp parallel if (n >= kParallelMin)
     {
         std::vector<int> row;
 #pragma omp for schedule(dynamic, 256)
@@ -86,7 +86,7 @@ void NeighborList::build(const std::vector<Vec3>& x, const std::vector<double>& 
     std::vector<ContactHistory> newHistory(newStart[n]);
     std::vector<char> newTouching(newStart[n], 0);
     const bool haveOld = rowStart.size() == size_t(n + 1);
-#pragma omp parallel for schedule(static) if (n >= size_t(kParallelMin))
+#pragma omp parallel for schedule(static) if (n >= kParallelMin)
     for (int i = 0; i < n; ++i) {
         std::copy(rows[i].begin(), rows[i].end(), newPartner.begin() + newStart[i]);
         if (!haveOld) continue;

@@ -30,12 +30,6 @@ namespace {
 std::atomic<int> gStopSignal{0};
 void onSignal(int sig) { gStopSignal = sig; }
 
-std::string fmt(const char* f, double v) {
-    char b[64];
-    std::snprintf(b, sizeof b, f, v);
-    return b;
-}
-
 std::string hms(double s) {
     if (!std::isfinite(s) || s < 0) return "--:--:--";
     const long t = long(s + 0.5);

@@ -260,7 +260,7 @@ struct In {
         if (pos + n > buf.size()) throw InputError("restart file '" + path + "' is truncated or corrupt");
     }
     template <class T>
-    void pod(T& v) { need(sizeof(T)); std::memcpy(&v, buf.data() + pos, sizeof(T)); pos += sizeof(T); }
+    void pod(T& v) { need(sizeof(T)); std::memcpy(static_cast<void*>(&v), buf.data() + pos, sizeof(T)); pos += sizeof(T); }
     template <class T>
     void vec(std::vector<T>& v) {
         uint64_t n = 0;

@@ -58,7 +58,7 @@ void computePairForces(World& w, NeighborList& nl, ForceScratch& s) {
     Vec3* __restrict torque = w.torque.data();
 
     /// The contact of entry k (i, j); false if open.
-    auto contact = [&](int i, int j, int k, ContactForce& f) {
+    auto contact = [&](int i, int j, int k, ContactForce& f) __attribute__((always_inline)) {
         const Vec3 d = x[i] - x[j];
         const double ri = rad[i], rj = rad[j];
         const double rsum = ri + rj;

@@ -7,7 +7,7 @@ name: settled_bed
 contact_model: hertz_mindlin_epsd2
 gravity: [0, 0, -9.81]
 time:
-  dt: 1.5e-6          # Hertz time of a 0.7 m/s impact (free fall across the fill box) / 55
+  dt: 1.4e-6          # Hertz time of a 0.68 m/s impact (free fall across the fill box) / 51
   duration: 0.001
 materials:
   zirconia: {youngs_modulus: 5.0e7, poisson_ratio: 0.3, density: 6000}

@@ -324,3 +324,57 @@ TEST_CASE("Chung-Ooi test 7: two spinning spheres rebound with the rigid-body sl
             }
         }
 }
+
+// Test 8 — Chung & Ooi (2011) test 8: two unequal spheres of the same material (Al alloy; nylon),
+// R₂ = 5 R₁ (R₁ = 0.02 m, R₂ = 0.1 m), the small one moving at v_n = 0.2 m/s towards the big one at rest,
+// the small one spinning at ω0 about y, e = 0.5, μ = 0.4. Reference: rigid-body impulse theory with
+// Coulomb friction for two spheres. Normal impulse P = m*(1+e)v_n; a tangential impulse J changes the
+// contact-point slip by J (3.5/m₁ + 3.5/m₂) = 3.5 J/m* (1/m + R²/I = 3.5/m for each solid sphere). The
+// initial slip is R₁ω0, so the contact slides throughout iff R₁ω0 ≥ 3.5 μ(1+e) v_n, ω0* = 21 rad/s. Then
+// J = μP: Δv₁ = μP/m₁, Δv₂ = μP/m₂ (opposite), Δω₁ = 2.5 μP/(m₁R₁), Δω₂ = 2.5 μP/(m₂R₂).
+// Checks (regime, as the issue asks for tests 5–8): for ω0 ≥ 1.5 ω0* the sliding-limit changes within
+// 2 % (the lever arm c = R − δ/2 lowers the spin changes by ≈ κ δ_max/(2R), below 0.3 % here); for
+// ω0 ≤ 0.3 ω0* the contact sticks: the final contact-point slip is below 10 % of the initial one and the
+// tangential impulse stays below the Coulomb value μP (0.1 % slack) everywhere.
+TEST_CASE("Chung-Ooi test 8: unequal spheres (R2 = 5 R1) slide above and stick below the rigid-body spin threshold") {
+    const double R1 = 0.02, R2 = 0.1, vn = 0.2, e = 0.5, mu = 0.4;
+    const double omegaStar = 3.5 * mu * (1 + e) * vn / R1;
+    for (const MaterialSpec& m : {kAlAlloy, kNylon})
+        for (double w0 : {2.0, 6.0, 35.0, 60.0}) {
+            INFO("material " << m.name << ", omega0 " << w0);
+            const double m1 = sphereMass(m.rho, R1), m2 = sphereMass(m.rho, R2);
+            const double mS = m1 * m2 / (m1 + m2), rS = R1 * R2 / (R1 + R2);
+            const HertzImpact h = hertzImpact(eStar(m, m), rS, mS, vn);
+            SceneSpec s;
+            s.dt = h.duration / 1000;
+            s.impactSpeed = vn;
+            s.materials = {m};
+            s.pairs = {{m.name, m.name, e, mu, 0.0}};
+            const double gap = 3.0 * vn * s.dt;
+            s.groups = {{m.name,
+                         {{Vec3(0, 0, -(R1 + gap)), Vec3(0, 0, vn), Vec3(0, w0, 0), R1},
+                          {Vec3(0, 0, R2), Vec3::Zero(), Vec3::Zero(), R2}}}};
+            Simulation sim(s.scene());
+            const World& w = sim.world();
+            const ImpactRecord rec = runImpact(
+                sim, [&] { return R1 + R2 - (w.x[1] - w.x[0]).norm(); }, [&] { return w.force[0].norm(); }, 30000);
+            REQUIRE(rec.separated);
+            const double P = mS * (1 + e) * vn;
+            const double J = m1 * std::abs(w.v[0].x());  // tangential impulse on the small sphere
+            // Contact-point slip (small sphere's material point minus the big one's), along x.
+            const double slip0 = R1 * w0;
+            const double slip1 = (w.v[0].x() + R1 * w.omega[0].y()) - (w.v[1].x() - R2 * w.omega[1].y());
+            report("test8 %-9s w0 %5.1f (w0* %.1f)  J/(mu P) %.5f  slip'/slip0 %.4f  dw1 %.4f (lim %.4f)  dw2 %.5f (lim %.5f)\n",
+                   m.name.c_str(), w0, omegaStar, J / (mu * P), slip1 / slip0, w0 - w.omega[0].y(),
+                   2.5 * mu * P / (m1 * R1), w.omega[1].y(), 2.5 * mu * P / (m2 * R2));
+            CHECK(J <= 1.001 * mu * P);
+            if (w0 >= 1.5 * omegaStar) {
+                CHECK(relErr(J, mu * P) < 0.02);
+                CHECK(relErr(m2 * std::abs(w.v[1].x()), mu * P) < 0.02);
+                CHECK(relErr(w0 - w.omega[0].y(), 2.5 * mu * P / (m1 * R1)) < 0.02);
+                CHECK(relErr(std::abs(w.omega[1].y()), 2.5 * mu * P / (m2 * R2)) < 0.02);
+                CHECK(w.omega[1].y() < 0);  // friction +x at the big sphere's bottom spins it about −y
+            }
+            if (w0 <= 0.3 * omegaStar) CHECK(std::abs(slip1) < 0.1 * slip0);
+        }
+}

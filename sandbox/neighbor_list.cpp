@@ -109,9 +109,6 @@ void NeighborList::build(const std::vector<Vec3>& x, const std::vector<double>& 
     // Reverse index (counting sort by partner, entries ascending).
     const int m = int(partner.size());
     revStart.assign(n + 1, 0);
-    entryOwner.resize(m);
-    for (int i = 0; i < n; ++i)
-        for (int k = rowStart[i]; k < rowStart[i + 1]; ++k) entryOwner[k] = i;
     for (int k = 0; k < m; ++k) revStart[partner[k] + 1]++;
     for (int j = 0; j < n; ++j) revStart[j + 1] += revStart[j];
     revEntry.resize(m);

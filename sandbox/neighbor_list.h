@@ -39,7 +39,6 @@ public:
     // Reverse index: for particle j, the entries k with partner[k] == j, ascending k.
     std::vector<int> revStart;
     std::vector<int> revEntry;
-    std::vector<int> entryOwner;           ///< i of entry k
 
     std::vector<Vec3> xAtBuild;            ///< positions when last built (restart stores them)
     long long builds = 0;

@@ -291,7 +291,7 @@ void Simulation::saveRestart(const std::string& path, const std::string& observe
     for (const Tool& t : w.tools) { o.pod(t.force); o.pod(t.torque); }
     const NeighborList& nl = neighbors_;
     o.vec(nl.rowStart); o.vec(nl.partner); o.vec(nl.history); o.vec(nl.touching);
-    o.vec(nl.revStart); o.vec(nl.revEntry); o.vec(nl.entryOwner); o.vec(nl.xAtBuild);
+    o.vec(nl.revStart); o.vec(nl.revEntry); o.vec(nl.xAtBuild);
     o.pod(nl.builds);
     o.str(observerBlob);
     writeFileAtomic(path, o.buf);
@@ -334,7 +334,7 @@ std::string Simulation::loadRestart(const std::string& path) {
     for (Tool& t : w.tools) { in.pod(t.force); in.pod(t.torque); }
     NeighborList& nl = neighbors_;
     in.vec(nl.rowStart); in.vec(nl.partner); in.vec(nl.history); in.vec(nl.touching);
-    in.vec(nl.revStart); in.vec(nl.revEntry); in.vec(nl.entryOwner); in.vec(nl.xAtBuild);
+    in.vec(nl.revStart); in.vec(nl.revEntry); in.vec(nl.xAtBuild);
     in.pod(nl.builds);
     std::string blob;
     in.str(blob);

@@ -11,6 +11,7 @@
 #include "sandbox/atomic_file.h"
 #include "sandbox/scene.h"
 #include "sandbox/simulation.h"
+#include "tests/study_materials.h"
 
 namespace {
 
@@ -45,17 +46,11 @@ std::string sceneText(const std::string& toolShape, const rasp::Vec3& x0, const 
 contact_model: hertz_mindlin_epsd2
 gravity: [0, 0, 0]
 time: {dt: 2.0e-7, duration: 1.0}
-materials:
-  zirconia: {youngs_modulus: 5.0e7, poisson_ratio: 0.3, density: 6000}
-  al6061: {youngs_modulus: 6.89e10, poisson_ratio: 0.33, density: 2700}
-interactions:
-  - {pair: [zirconia, zirconia], restitution: 0.5, friction: 0.5, rolling_friction: 0.05}
-  - {pair: [zirconia, al6061], restitution: 0.65, friction: 0.154, rolling_friction: 0.05}
-particles:
+)") + rasp::test::kStudyMaterialsYaml + R"(particles:
   - list:
       material: zirconia
       spheres:
-        - {position: )") + v(x0) + ", radius: 5.0e-4, velocity: " + v(v0) + R"(}
+        - {position: )" + v(x0) + ", radius: 5.0e-4, velocity: " + v(v0) + R"(}
 tools:
   - name: surface
     material: al6061

@@ -10,6 +10,7 @@
 #include "sandbox/atomic_file.h"
 #include "sandbox/json_writer.h"
 #include "sandbox/run_command.h"
+#include "tests/study_materials.h"
 
 namespace {
 
@@ -23,18 +24,12 @@ std::string slurp(const std::string& path) {
 
 /// 400 spheres falling into a box onto a slowly turning paddle (a box tool): friction, rolling
 /// resistance, particle–particle and particle–mesh contacts with history, neighbour-list rebuilds.
-const char* kScene = R"(
+const std::string kScene = std::string(R"(
 name: outputs_check
 contact_model: hertz_mindlin_epsd2
 gravity: [0, 0, -9.81]
 time: {dt: 1.2e-6, duration: 0.012}
-materials:
-  zirconia: {youngs_modulus: 5.0e7, poisson_ratio: 0.3, density: 6000}
-  al6061: {youngs_modulus: 6.89e10, poisson_ratio: 0.33, density: 2700}
-interactions:
-  - {pair: [zirconia, zirconia], restitution: 0.5, friction: 0.5, rolling_friction: 0.05}
-  - {pair: [zirconia, al6061], restitution: 0.65, friction: 0.154, rolling_friction: 0.05}
-particles:
+)") + rasp::test::kStudyMaterialsYaml + R"(particles:
   - fill:
       material: zirconia
       box: {min: [-0.006, -0.006, 0.0], max: [0.006, 0.006, 0.012]}

@@ -49,22 +49,10 @@ long long everySteps(double interval, double dt) {
     return interval > 0 ? std::max(1LL, std::llround(interval / dt)) : 0;
 }
 
-std::string latestRestart(const std::string& dir) {
-    std::string best;
+/// Names of the files in dir that start with prefix and end with suffix (our own outputs), sorted.
+std::vector<std::string> listOwnFiles(const std::string& dir, const std::string& prefix, const std::string& suffix) {
+    std::vector<std::string> names;
     if (DIR* d = opendir(dir.c_str())) {
-        while (dirent* e = readdir(d)) {
-            const std::string n = e->d_name;
-            if (n.rfind("restart_", 0) == 0 && n.size() > 12 && n.substr(n.size() - 4) == ".bin" && n > best) best = n;
-        }
-        closedir(d);
-    }
-    return best.empty() ? "" : dir + "/" + best;
-}
-
-/// Removes files in dir whose names start with prefix and end with suffix (our own earlier outputs).
-void removeOwnFiles(const std::string& dir, const std::string& prefix, const std::string& suffix) {
-    if (DIR* d = opendir(dir.c_str())) {
-        std::vector<std::string> names;
         while (dirent* e = readdir(d)) {
             const std::string n = e->d_name;
             if (n.size() > prefix.size() + suffix.size() && n.rfind(prefix, 0) == 0 &&
@@ -72,8 +60,20 @@ void removeOwnFiles(const std::string& dir, const std::string& prefix, const std
                 names.push_back(n);
         }
         closedir(d);
-        for (const auto& n : names) std::remove((dir + "/" + n).c_str());
     }
+    std::sort(names.begin(), names.end());
+    return names;
+}
+
+/// Removes those files (an earlier run's outputs).
+void removeOwnFiles(const std::string& dir, const std::string& prefix, const std::string& suffix) {
+    for (const auto& n : listOwnFiles(dir, prefix, suffix)) std::remove((dir + "/" + n).c_str());
+}
+
+/// The newest restart file in dir ("" if none). Step numbers are zero-padded, so name order is step order.
+std::string latestRestart(const std::string& dir) {
+    const auto all = listOwnFiles(dir, "restart_", ".bin");
+    return all.empty() ? "" : dir + "/" + all.back();
 }
 
 long peakRssMiB() {
@@ -336,15 +336,7 @@ int runScene(const RunOptions& opt) {
         const std::string settleBlob(reinterpret_cast<const char*>(&settleTime), sizeof settleTime);
         sim.saveRestart(name, joinBlob({out.saveState(), exp ? exp->saveState() : std::string(), settleBlob}));
         // Keep the newest two restart files.
-        std::vector<std::string> all;
-        if (DIR* d = opendir(restartDir.c_str())) {
-            while (dirent* e = readdir(d)) {
-                const std::string n = e->d_name;
-                if (n.rfind("restart_", 0) == 0 && n.size() > 4 && n.substr(n.size() - 4) == ".bin") all.push_back(n);
-            }
-            closedir(d);
-        }
-        std::sort(all.begin(), all.end());
+        const std::vector<std::string> all = listOwnFiles(restartDir, "restart_", ".bin");
         for (size_t k = 0; k + 2 < all.size(); ++k) std::remove((restartDir + "/" + all[k]).c_str());
     };
 

@@ -52,6 +52,9 @@ add_executable(sandbox sandbox/main.cpp)
 target_link_libraries(sandbox PRIVATE rasp_core)
 # The README calls build/sandbox
 set_target_properties(sandbox PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR})
+# Synthetic measured drop tests from an independent truth (tools/drop_truth.h), for docs/diagnose.md.
+add_executable(make_measurement tools/make_measurement.cpp)
+target_include_directories(make_measurement PRIVATE ${CMAKE_SOURCE_DIR})
 
 enable_testing()
 include(doctest)

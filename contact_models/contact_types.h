@@ -17,6 +17,9 @@ struct PairCoeffs {
     // Derived once per pair so the per-contact kernel does fewer square roots:
     double dampFactor = 0;      ///< −2 sqrt(5/6) β [-]: γ_n = dampFactor · sqrt(S_n m*)
     double tangentDampRatio = 0;///< sqrt(S_t/S_n) = sqrt(4 G*/E*) [-]: γ_t = γ_n · this
+    // Velocity-dependent restitution (restitution_law.h); yieldVelocity = 0: constant e, β above.
+    double restitution = 0;     ///< e_0 [-], the pair's input restitution
+    double yieldVelocity = 0;   ///< Thornton (1997) v_y [m/s]; > 0 turns e(v) = e_0 · e_Th(v) on
 };
 
 /// Geometry and kinematics of one contact, i against j (j may be a tool). Normal points from j to i.
@@ -35,6 +38,7 @@ struct ContactGeometry {
 struct ContactHistory {
     Vec3 shear = Vec3::Zero();   ///< tangential spring displacement s [m]
     Vec3 rolling = Vec3::Zero(); ///< EPSD2 rolling spring moment M_r [N·m]
+    double impactSpeed = 0;      ///< normal approach speed at first touch [m/s] (velocity-dependent e)
 };
 
 /// Forces of one contact. The host applies force to i and −force to j.

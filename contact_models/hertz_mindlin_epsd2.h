@@ -3,6 +3,7 @@
 // plus EPSD2 rolling resistance. Fixed evaluation order: normal → tangential → rolling.
 #include "contact_models/epsd2.h"
 #include "contact_models/hertz_mindlin.h"
+#include "contact_models/restitution_law.h"
 
 namespace rasp {
 
@@ -13,7 +14,18 @@ template <bool kRolling>
     const Vec3& n = g.normal;
     const double vn = g.vRel.dot(n);
     const Vec3 vt = g.vRel - vn * n;
-    const auto k = hertz_mindlin::stiffness(p, g);
+    auto k = hertz_mindlin::stiffness(p, g);
+    if (p.yieldVelocity > 0) {
+        // Velocity-dependent restitution (restitution_law.h): the impact speed is stored at first touch
+        // (the history of a new contact is zero) and sets the dashpot for the whole contact.
+        if (h.impactSpeed <= 0) h.impactSpeed = std::max(-vn, 1e-12);
+        const double e = p.restitution * thorntonRestitution(h.impactSpeed, p.yieldVelocity);
+        const double beta = dampingBetaFromTable(e);
+        const double sn = 2.0 * p.eStar * std::sqrt(g.rEff * g.overlap);  // S_n, as in stiffness()
+        const double gammaN = -2.0 * std::sqrt(5.0 / 6.0) * beta * std::sqrt(sn * g.mEff);
+        k.gammaN = gammaN;
+        k.gammaT = gammaN * p.tangentDampRatio;
+    }
     const double fn = hertz_mindlin::normalForce(k, g.overlap, vn);
     const Vec3 ft = hertz_mindlin::tangential(p, k, n, vt, fn, dt, h);
     const Vec3 mr = kRolling ? epsd2::rollingTorque(p, g, k.st, fn, dt, h) : Vec3(Vec3::Zero());

@@ -7,6 +7,7 @@
 
 #include "sandbox/bullet_settings.h"
 #include "sandbox/compare_command.h"
+#include "sandbox/diagnose_command.h"
 #include "sandbox/part_generator.h"
 #include "sandbox/errors.h"
 #include "sandbox/run_command.h"
@@ -17,6 +18,7 @@ const char* kUsage =
     "       sandbox check SCENE.yaml [--set key.path=value]...\n"
     "       sandbox compare A.yaml B.yaml [C.yaml...] -o OUT [--set key.path=value]... [--reuse]\n"
     "                       [--resamples N] [--quiet]\n"
+    "       sandbox diagnose MEASUREMENT.yaml -o OUT [--resamples N] [--seed S] [--no-plots] [--quiet]\n"
     "       sandbox make-cutter SPEC.yaml -o OUT.stl\n"
     "       sandbox version\n"
     "\n"
@@ -28,6 +30,9 @@ const char* kUsage =
     "compare  run two or more designs (the first is the baseline) into OUT/NAME and write OUT/compare.md,\n"
     "         compare.json and plots: metric deltas with bootstrap confidence intervals, capture, loads;\n"
     "         --reuse keeps designs that already have OUT/NAME/metrics.json\n"
+    "diagnose measured data (drop tests) vs the simulation: where it disagrees, the likely physical cause\n"
+    "         (none, restitution_offset, velocity_dependent_restitution, air_drag or unexplained), the fitted\n"
+    "         extension and its held-out gain; writes OUT/diagnosis.json, diagnosis.md and plots\n"
     "make-cutter  generate a part (type: cutter, cup or guide) from a spec file as a binary STL in mm\n";
 
 /// Options that run and compare share: -o/--out DIR, --set K=V (or --set=K=V), --quiet. Returns true if
@@ -106,6 +111,36 @@ int main(int argc, char** argv) {
             if (o.scenes.size() < 2) return usage("compare needs at least two scene files");
             if (o.outDir.empty()) return usage("compare needs -o OUT");
             return rasp::compareCommand(o);
+        }
+        if (cmd == "diagnose") {
+            rasp::DiagnoseOptions o;
+            std::vector<std::string> sets;
+            for (int a = 2; a < argc; ++a) {
+                const std::string s = argv[a];
+                std::string error;
+                if (sharedOption(argc, argv, a, o.outDir, sets, o.quiet, error)) {
+                    if (!error.empty()) return usage(error.c_str());
+                    if (!sets.empty()) return usage("diagnose takes no --set (the measurement file names the scene)");
+                } else if (s == "--resamples") {
+                    if (++a >= argc) return usage("--resamples needs a number");
+                    o.resamples = std::atoi(argv[a]);
+                    if (o.resamples < 100) return usage("--resamples needs a number >= 100");
+                } else if (s == "--seed") {
+                    if (++a >= argc) return usage("--seed needs a number");
+                    o.seed = std::strtoull(argv[a], nullptr, 10);
+                } else if (s == "--no-plots") {
+                    o.plots = false;
+                } else if (!s.empty() && s[0] == '-') {
+                    return usage(("unknown option '" + s + "'").c_str());
+                } else if (o.measurementPath.empty()) {
+                    o.measurementPath = s;
+                } else {
+                    return usage(("unexpected argument '" + s + "'").c_str());
+                }
+            }
+            if (o.measurementPath.empty()) return usage("diagnose needs a measurement file");
+            if (o.outDir.empty()) return usage("diagnose needs -o OUT");
+            return rasp::diagnoseCommand(o);
         }
         if (cmd == "run") {
             rasp::RunOptions o;

@@ -28,6 +28,17 @@ struct PairDef {
     double restitution = 0;      ///< e [-] in (0, 1], drop-test definition v'/v
     double friction = 0;         ///< μ [-] ≥ 0, |F_t| ≤ μ |F_n|
     double rollingFriction = 0;  ///< μ_r [-] ≥ 0, |M_r| ≤ μ_r R* |F_n| (EPSD2)
+    /// Optional `restitution_model: {law: thornton, yield_velocity}`: e(v) = restitution · e_Th(v/v_y)
+    /// (contact_models/restitution_law.h). 0 = absent: e = restitution at every impact speed.
+    double yieldVelocity = 0;    ///< Thornton (1997) yield velocity v_y [m/s]
+};
+
+/// A still fluid around the particles (`fluid:` key; absent = vacuum). Drag on every sphere,
+/// F = ½ ρ_f C_d(Re) π r² |u − v| (u − v), u = 0, Schiller–Naumann C_d (sandbox/fluid_drag.h).
+struct FluidDef {
+    double density = 0;               ///< ρ_f [kg/m³], required (air at 20 °C: 1.204)
+    double viscosity = 0;             ///< dynamic viscosity μ_f [Pa·s], required (air at 20 °C: 1.81e-5)
+    double dragCoefficientScale = 1;  ///< multiplies C_d [-] (a fitted correction; 1 = the correlation)
 };
 
 /// Radius distribution of generated particles [m].
@@ -206,6 +217,7 @@ struct Scene {
     std::vector<CameraDef> cameras;  ///< offscreen-rendered cameras (render/camera.h)
     int threads = 0;            ///< OpenMP threads; 0 = all cores
     std::optional<double> neighborSkin;  ///< Verlet-list skin [m]; default 0.25 · largest radius
+    std::optional<FluidDef> fluid;       ///< surrounding fluid for drag; absent = vacuum
 };
 
 /// Parse and validate a scene file. `overrides` are "key.path=value" strings from --set, applied to the

@@ -55,7 +55,7 @@ public:
     }
 
     Scene parse() {
-        root_.expectMap({"name", "contact_model", "gravity", "threads", "neighbor_skin", "time", "materials", "interactions",
+        root_.expectMap({"name", "contact_model", "gravity", "threads", "neighbor_skin", "fluid", "time", "materials", "interactions",
                          "particles", "clumps", "tools", "settle", "output", "experiment", "metrics", "cameras"});
         parseHeader();
         scene_.time = parseTime(root_.at("time", "block with dt [s] and duration [s]"));
@@ -93,6 +93,16 @@ private:
         scene_.gravity = root_.requireVec3("gravity", "gravitational acceleration [m/s^2], e.g. [0, 0, -9.81]");
         scene_.threads = root_.optionalInt("threads", Range::atLeast(0)).value_or(0);
         scene_.neighborSkin = root_.optionalDouble("neighbor_skin", Range::positive());
+        if (auto f = root_.find("fluid")) {
+            f->expectMap({"density", "viscosity", "drag_coefficient_scale"});
+            FluidDef d;
+            d.density = f->requireDouble("density", "fluid density [kg/m^3], e.g. 1.204 for air", Range::positive());
+            d.viscosity = f->requireDouble("viscosity", "dynamic viscosity [Pa s], e.g. 1.81e-5 for air",
+                                           Range::positive());
+            d.dragCoefficientScale =
+                f->optionalDouble("drag_coefficient_scale", Range::positive()).value_or(d.dragCoefficientScale);
+            scene_.fluid = d;
+        }
     }
 
     TimeDef parseTime(const YamlNode& n) {
@@ -137,7 +147,7 @@ private:
     void parseInteractions(const YamlNode& n) {
         const std::vector<YamlNode> items = n.items();
         for (const YamlNode& item : items) {
-            item.expectMap({"pair", "restitution", "friction", "rolling_friction"});
+            item.expectMap({"pair", "restitution", "friction", "rolling_friction", "restitution_model"});
             const YamlNode pair = item.at("pair", "the two material names, e.g. [zirconia, al6061]");
             if (!pair.isSequence() || pair.size() != 2) pair.failExpected("a pair of material names [A, B]");
             const std::vector<YamlNode> ab = pair.items();
@@ -153,6 +163,12 @@ private:
             p.friction = item.requireDouble("friction", "sliding friction coefficient [-] >= 0", Range::nonNegative());
             p.rollingFriction = item.requireDouble("rolling_friction", "rolling friction coefficient [-] >= 0",
                                                    Range::nonNegative());
+            if (auto rm = item.find("restitution_model")) {
+                rm->expectMap({"law", "yield_velocity"});
+                rm->requireEnum("law", "velocity-dependent restitution law", {"thornton"});
+                p.yieldVelocity = rm->requireDouble("yield_velocity", "Thornton (1997) yield velocity v_y [m/s]",
+                                                    Range::positive());
+            }
             scene_.pairs.push_back(p);
             pairNodes_.push_back(pair);
         }

@@ -10,6 +10,7 @@
 #include "sandbox/atomic_file.h"
 #include "sandbox/bullet_settings.h"
 #include "sandbox/errors.h"
+#include "sandbox/fluid_drag.h"
 #include "sandbox/timestep_check.h"
 #include "sandbox/world_build.h"
 
@@ -73,6 +74,12 @@ void Simulation::computeForces() {
 #pragma omp parallel for schedule(static) if (n >= kParallelMin)
     for (int i = 0; i < n; ++i)
         if (w.clump[i] < 0) w.force[i] += w.mass[i] * w.gravity;
+    if (w.fluid) {
+        // Drag on every sphere (clump members too: their forces are summed into the clump below).
+        const FluidDef fluid = *w.fluid;
+#pragma omp parallel for schedule(static) if (n >= kParallelMin)
+        for (int i = 0; i < n; ++i) w.force[i] += sphereDragForce(fluid, w.radius[i], w.v[i]);
+    }
     for (Clump& c : w.clumps) {
         c.force = c.mass * w.gravity;
         c.torque.setZero();

@@ -32,6 +32,8 @@ PairCoeffs makePairCoeffs(const MaterialDef& a, const MaterialDef& b, const Pair
     c.tangentDampRatio = std::sqrt(4.0 * c.gStar / c.eStar);  // S_t/S_n = 8G*/(2E*)
     c.friction = p.friction;
     c.rollingFriction = p.rollingFriction;
+    c.restitution = p.restitution;
+    c.yieldVelocity = p.yieldVelocity;  // restitution_law.h; 0 = constant e
     return c;
 }
 

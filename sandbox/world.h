@@ -63,6 +63,7 @@ struct World {
     std::vector<char> pairDefined;
 
     Vec3 gravity = Vec3::Zero();
+    std::optional<FluidDef> fluid;     ///< drag on free particles and clump members (fluid_drag.h)
     double time = 0;                   ///< [s] = step · dt
     long long step = 0;
     double dt = 0;

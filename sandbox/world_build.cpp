@@ -241,6 +241,7 @@ World buildWorld(const Scene& s) {
         w.pairDefined[size_t(a) * w.nMaterials + b] = w.pairDefined[size_t(b) * w.nMaterials + a] = 1;
     }
     w.gravity = s.gravity;
+    w.fluid = s.fluid;
     w.dt = s.time.dt;
 
     for (size_t t = 0; t < s.tools.size(); ++t) {

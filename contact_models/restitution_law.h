@@ -1,0 +1,29 @@
+#pragma once
+// Velocity-dependent restitution: e falls with impact speed because the contact yields plastically.
+//
+// Law `thornton` (Thornton 1997, "Coefficient of restitution for collinear collisions of elastic-
+// perfectly plastic spheres", J. Appl. Mech. 64, 383–386, eq. 41): below the yield velocity v_y the
+// contact is elastic (e_Th = 1); above it, with r = v_y / v,
+//     e_Th(v) = sqrt(6√3/5) · sqrt(1 − r²/6) · [ r / (r + 2 sqrt(6/5 − r²/5)) ]^{1/4},
+// continuous at v = v_y (e_Th = 1) and ≈ 1.185 r^{1/4} for v ≫ v_y, Johnson's (1985, Contact Mechanics
+// §11.5) v^{-1/4} law. Losses that are not plastic (viscoelastic, elastic waves) are the pair's
+// `restitution` e_0: the contact rebounds with
+//     e(v) = e_0 · e_Th(v),
+// so `restitution_model` absent means e = e_0 at every speed, as before.
+//
+// How the kernel uses it: at first touch the host-owned history is zero; the kernel stores the impact
+// normal speed there, and for the rest of that contact the Hertz dashpot has the damping β that makes
+// the clamped Hertz contact rebound with e(v_imp) (restitution_calibration.h). β(e) comes from a table
+// of the dimensionless clamped-contact restitution, built once per process (≈ 0.3 s), because the exact
+// bisection costs ≈ 40 ms and would run at every impact.
+namespace rasp {
+
+/// e_Th(v) of Thornton (1997) eq. 41 for impact speed v ≥ 0 and yield velocity vy > 0 [m/s]; 1 for v ≤ vy.
+double thorntonRestitution(double v, double vy);
+
+/// β ≤ 0 that makes the clamped Hertz contact rebound with restitution e (table lookup, linear
+/// interpolation in the dimensionless damping ζ = −√5 β; |e_out − e| < 2e-4 for e in [0.02, 1]).
+/// e ≥ 1 gives 0; e below the table's range gives the table's smallest e.
+double dampingBetaFromTable(double e);
+
+}  // namespace rasp

@@ -1,0 +1,91 @@
+#pragma once
+// Model selection for `sandbox diagnose` (docs/diagnose.md): fitting, information criteria, the noise
+// consistency test and the verdict rule, independent of the kind of experiment.
+//
+// The rule, and why:
+//  * Gaussian tracker noise σ makes −2 ln L = χ² + const, so BIC = χ²_min + k ln n (Schwarz 1978,
+//    Ann. Stat. 6, 461). Nuisance parameters (release height per drop, …) are the same for every
+//    candidate and cancel in ΔBIC.
+//  * `none`: the baseline's χ² over all data is below the 0.999 quantile of χ²(dof) — the data agree
+//    with the baseline within the stated noise (a false alarm rate of 1e-3 per diagnosis).
+//  * A cause wins when (1) its training BIC is lower than the baseline's by more than kBicMargin = 10
+//    ("very strong" evidence on the Kass & Raftery 1995 scale, J. Am. Stat. Assoc. 90, 773), (2) no
+//    other candidate with as few or fewer parameters comes within kBicMargin of it (otherwise the data
+//    cannot tell them apart: a candidate with more parameters that is within the margin loses to the
+//    simpler one, Occam), and (3) its χ² on the held-out series is consistent with the noise (0.999
+//    quantile) and lower than the baseline's there. Otherwise the verdict is `unexplained`: the
+//    residual is above the noise and no candidate explains it — never a forced name.
+//  * The 0.999 quantile of χ²(ν) uses the Wilson–Hilferty (1931) cube-root approximation,
+//    ν (1 − 2/(9ν) + z sqrt(2/(9ν)))³ with z = 3.0902, accurate to < 0.5 % for ν ≥ 10.
+#include <cstdint>
+#include <functional>
+#include <string>
+#include <vector>
+
+namespace rasp {
+
+constexpr double kBicMargin = 10.0;
+constexpr double kConsistencyQuantile = 0.999;
+
+/// Wilson–Hilferty approximation of the p-quantile of χ²(dof); p in {0.95, 0.99, 0.999} (the z values
+/// are tabulated), dof ≥ 1.
+double chi2Quantile(double dof, double p);
+
+/// Result of a bounded minimisation.
+struct Minimum {
+    std::vector<double> u;   ///< argument (in the search coordinates)
+    double f = 0;            ///< value there
+    int evaluations = 0;
+};
+
+/// 1-D: a grid of `grid` points on [lo, hi], then golden-section search in the bracket around the best
+/// grid point down to |bracket| < tol. Deterministic.
+Minimum minimize1D(const std::function<double(double)>& f, double lo, double hi, int grid, double tol);
+
+/// N-D: a grid of `grid` points per axis on the box, then Nelder–Mead (Nelder & Mead 1965) from the best
+/// grid point with an initial simplex of a grid spacing, clamped to the box, until the simplex values
+/// differ by less than ftol or maxEval evaluations.
+Minimum minimizeBox(const std::function<double(const std::vector<double>&)>& f, const std::vector<double>& lo,
+                    const std::vector<double>& hi, int grid, double ftol, int maxEval);
+
+/// 1σ uncertainties of the arguments from the curvature of χ² at the minimum (Δχ² = 1; Hessian by
+/// central differences with step h per axis), each inflated by sqrt(χ²/dof) when that exceeds 1
+/// (Birge ratio: the residual is larger than the noise explains). NaN where the curvature is not positive.
+std::vector<double> curvatureSigmas(const std::function<double(const std::vector<double>&)>& f, const Minimum& m,
+                                    const std::vector<double>& h, double chi2PerDof);
+
+/// One candidate cause after fitting and judging on held-out data.
+struct CandidateScore {
+    std::string cause;
+    int parameters = 0;          ///< fitted model parameters (nuisances excluded)
+    double chi2Train = 0;        ///< χ² on the training series at the fit
+    double nTrain = 0;           ///< data points in the training series
+    double chi2Test = 0;         ///< χ² on the held-out series
+    double dofTest = 0;          ///< held-out data points minus held-out nuisance parameters
+    double bic() const;          ///< χ²_train + k ln n_train
+};
+
+struct Verdict {
+    std::string cause;           ///< "none", a candidate cause, or "unexplained"
+    int winner = -1;             ///< index into the candidates, −1 for none/unexplained
+    int best = -1;               ///< lowest-BIC candidate (reported for unexplained)
+    std::string reason;          ///< one sentence: which test decided
+};
+
+/// The rule above. `baseline` is the baseline scored like a candidate (parameters = 0);
+/// chi2All/dofAll: the baseline over all data.
+Verdict decideVerdict(const CandidateScore& baseline, const std::vector<CandidateScore>& candidates, double chi2All,
+                      double dofAll);
+
+/// Held-out gain: rmse of the baseline and of the extended model over the held-out series (pooled
+/// squared residuals), the relative reduction 1 − rmse_ext/rmse_base, and its percentile-bootstrap 95 %
+/// interval over series (whole drops/tracks are resampled, since samples within one are correlated).
+struct Gain {
+    double rmseBaseline = 0, rmseExtended = 0, reduction = 0;
+    double ciLo = 0, ciHi = 0;
+};
+/// sse*/n: per held-out series, sum of squared residuals and number of residuals.
+Gain heldOutGain(const std::vector<double>& sseBaseline, const std::vector<double>& sseExtended,
+                 const std::vector<double>& n, int resamples, std::uint64_t seed);
+
+}  // namespace rasp

@@ -149,18 +149,19 @@ public:
 
 private:
     DropFit fitOne(const Drop& d, int thread) const {
-        // Gauss–Newton in the release height with the baseline Jacobian (up to 3 updates).
+        // Gauss–Newton in the release height with the baseline Jacobian (up to 2 updates; stops when the
+        // update is below 5 % of the noise).
         const MeasuredSeries& s = *d.data;
         double jj = 0;
         for (double j : d.jac) jj += j * j;
         DropFit f;
         f.z0 = d.z0Start;
-        for (int it = 0; it < 4; ++it) {
+        for (int it = 0; it < 3; ++it) {
             f.traj = sim_.run(d.x0, f.z0, s.t, thread);
             double rj = 0;
             for (size_t k = 0; k < s.t.size(); ++k) rj += (s.z[k] - f.traj.z[k]) * d.jac[k];
             const double step = jj > 0 ? rj / jj : 0.0;
-            if (it == 3 || std::abs(step) < 0.02 * sigma_) break;
+            if (it == 2 || std::abs(step) < 0.05 * sigma_) break;
             f.z0 += std::clamp(step, -1e-3, 1e-3);
         }
         f.sse = 0;
@@ -302,9 +303,9 @@ Json diagnoseDropTest(const Measurement& m, const DiagnoseSettings& settings) {
         auto f = [&](const std::vector<double>& u) { return prob.chi2(c.model(u), train); };
         Minimum best;
         if (c.lo.size() == 1)
-            best = minimize1D([&](double u) { return f({u}); }, c.lo[0], c.hi[0], 9, 1e-3 * (c.hi[0] - c.lo[0]));
+            best = minimize1D([&](double u) { return f({u}); }, c.lo[0], c.hi[0], 7, 2e-3 * (c.hi[0] - c.lo[0]));
         else
-            best = minimizeBox(f, c.lo, c.hi, 4, 0.05, 60);
+            best = minimizeBox(f, c.lo, c.hi, 3, 0.1, 36);
         const double dofTrain = nTrain - nuisPerDrop * double(train.size()) - double(c.lo.size());
         const std::vector<double> sigU = curvatureSigmas(f, best, c.step, best.f / dofTrain);
         // Report σ of the parameter: through the derivative of u → value (log axes: value · σ_u).

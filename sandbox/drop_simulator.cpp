@@ -14,7 +14,7 @@
 namespace rasp {
 
 namespace {
-constexpr double kFlightStep = 1e-3;  ///< largest step in free flight [s] (see the header)
+constexpr double kFlightStep = 2e-4;  ///< largest step in free flight [s] (see the header)
 constexpr double kEntryPhase = 0.5;   ///< a contact starts half a contact step after the last flight step
 constexpr long long kRestSteps = 2000;  ///< sustained contact [steps] ...
 constexpr double kRestSpeed = 1e-3;     ///< ... slower than this [m/s]: at rest

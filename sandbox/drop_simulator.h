@@ -7,15 +7,15 @@
 // Speed. A drop of 0.13 s at the scene's dt = 1e-6 s costs ≈ 0.6 s through Simulation::step; a fit
 // needs hundreds of drops. In free flight, far from every tool, the forces are gravity (constant) and
 // drag (smooth in v), and velocity Verlet is exact for a constant force, so the time step may grow
-// there: the driver steps with h = min(h_flight, max(dt, ¼ gap / (approach speed + |g| h_flight)))
-// and lands exactly on the sample times and half a contact step of travel before the plate, so that
+// there: the driver steps with h ≤ h_flight and lands exactly on the sample times and half a contact step of travel before the plate, so that
 // every contact starts at the same phase of a step. Contacts are stepped at the scene's dt / 8: the
 // DEM's realised restitution converges to its input only to first order in dt (the δ^{1/4} dashpot
 // is not smooth at first touch): at the scene's dt (≈ 100 steps per contact) e = 0.65 comes out as
 // 0.6492, at dt/8 as 0.6499 — a tracker at 2000 fps resolves 1e-4 in e. The remaining error is
 // estimated by the diagnosis (a second run at dt/16) and added to the noise.
-// h_flight = 1e-4 s: with drag, the position error of Verlet against an RK4 reference at h = 1e-6 s
-// is below 0.1 µm over a 0.3 s drop (tests/test_diagnose.cpp). The scene must therefore have one free
+// h_flight = 2e-4 s: with drag (a velocity-dependent force, for which Verlet is first order) the
+// position error against an RK4 reference at 1e-6 s is 1.0 µm over a 0.1 s fall
+// (tests/test_diagnose.cpp), 5 % of a tracker's noise. The scene must therefore have one free
 // particle and only static plane tools; anything else is an InputError.
 // A model with a low restitution brings the particle to rest on the plate within the data's time
 // span; resolving that resting contact at the scene's dt would cost millions of steps, so a particle

@@ -1,0 +1,203 @@
+// sandbox diagnose: the physics extensions it fits (drag, velocity-dependent restitution), the
+// in-process drop simulator against an independent RK4 truth (tools/drop_truth.h), the model-selection
+// rule, and end-to-end hidden-effect tests: an effect is hidden in synthetic data at a seeded random
+// magnitude and the verdict must name it, recover its parameter and show a positive held-out gain.
+#include <doctest/doctest.h>
+
+#include <cmath>
+#include <fstream>
+#include <random>
+
+#include "contact_models/restitution_calibration.h"
+#include "contact_models/restitution_law.h"
+#include "sandbox/diagnose_command.h"
+#include "sandbox/drop_simulator.h"
+#include "sandbox/fluid_drag.h"
+#include "sandbox/model_selection.h"
+#include "sandbox/scene.h"
+#include "tests/run_helpers.h"
+#include "tests/temp_dir.h"
+#include "tools/drop_truth.h"
+
+namespace {
+const std::string kScene = std::string(RASP_SOURCE_DIR) + "/scenes/measurements/drop_test_real_modulus.yaml";
+}
+
+TEST_CASE("Schiller-Naumann drag: Stokes limit and tabulated sphere drag") {
+    // Stokes (1851): F = 6π μ r v for Re → 0; the correlation's 0.15 Re^0.687 term vanishes there.
+    rasp::FluidDef air{1.204, 1.81e-5, 1.0};
+    const double r = 5e-4, v = 1e-4;  // Re = 6.7e-3
+    const double fStokes = 6 * M_PI * air.viscosity * r * v;
+    CHECK(rasp::sphereDragForce(air, r, rasp::Vec3(0, 0, -v)).z() == doctest::Approx(fStokes).epsilon(0.02));
+    // Clift, Grace & Weber (1978) Table 5.2 / standard drag curve: C_d(Re = 100) ≈ 1.09; the correlation
+    // is within 5 % of the standard curve for Re < 800.
+    CHECK(rasp::schillerNaumannCd(100) == doctest::Approx(1.09).epsilon(0.05));
+    CHECK(rasp::schillerNaumannCd(5000) == 0.44);
+    // opposite to the motion, quadratic at high Re
+    const rasp::Vec3 f = rasp::sphereDragForce(air, 0.01, rasp::Vec3(20, 0, 0));
+    CHECK(f.x() == doctest::Approx(-0.5 * 1.204 * 0.44 * M_PI * 1e-4 * 400).epsilon(1e-9));
+}
+
+TEST_CASE("Thornton restitution: continuous at the yield velocity, Johnson's v^-1/4 above") {
+    // Thornton (1997) eq. 41: e = 1 at v = v_y; for v >> v_y e -> 1.185 (v_y/v)^(1/4) (Johnson 1985).
+    CHECK(rasp::thorntonRestitution(0.3, 0.3) == doctest::Approx(1.0).epsilon(1e-12));
+    CHECK(rasp::thorntonRestitution(0.1, 0.3) == 1.0);
+    CHECK(rasp::thorntonRestitution(1e4, 1e-2) == doctest::Approx(1.185 * std::pow(1e-6, 0.25)).epsilon(0.003));
+    // decreasing with speed
+    CHECK(rasp::thorntonRestitution(2.0, 0.01) < rasp::thorntonRestitution(1.0, 0.01));
+}
+
+TEST_CASE("damping table reproduces the exact clamped-Hertz restitution") {
+    // The table (restitution_law.cpp) against the RK4 integration of the dimensionless contact.
+    for (double e : {0.1, 0.3, 0.5, 0.65, 0.8, 0.95}) {
+        const double zeta = -std::sqrt(5.0) * rasp::dampingBetaFromTable(e);
+        CHECK(rasp::clampedHertzRestitution(zeta) == doctest::Approx(e).epsilon(2e-4));
+    }
+}
+
+TEST_CASE("drop simulator matches an independent RK4 truth in flight with drag, and realises e(v)") {
+    rasp::DropSimulator sim(rasp::loadScene(kScene));
+    rasp::truth::DropTruth p;
+    p.fluidDensity = 1.204;
+    p.impacts = 1;  // the fall only
+    const auto tr = rasp::truth::trajectory(p, 0, 0.0705, 2000);
+    std::vector<double> t;
+    for (const auto& s : tr) t.push_back(s.t);
+    rasp::DropModel m;
+    m.fluid = rasp::FluidDef{1.204, 1.81e-5, 1.0};
+    sim.setModel(m);
+    const auto out = sim.run(0, 0.0705, t, 0);
+    double worst = 0, dragEffect = 0;
+    for (size_t k = 0; k < t.size(); ++k) worst = std::max(worst, std::abs(out.z[k] - tr[k].z));
+    dragEffect = std::abs(tr.back().z - (0.0705 - 0.5 * 9.81 * t.back() * t.back()));
+    // Tolerance 1.5 µm (< 10 % of a tracker's 20 µm): Verlet at ≤ 0.2 ms flight steps with drag, which is
+    // first order in the step for a velocity-dependent force, vs RK4 at 1 µs (measured 1.0 µm; the drag
+    // itself moves the particle by > 100 µm over this fall, so the check is not vacuous).
+    CHECK(worst < 1.5e-6);
+    CHECK(dragEffect > 1e-4);
+    // Thornton law in the contact: the realised first-bounce restitution is e_0 · e_Th(v) (1e-3).
+    rasp::DropModel th;
+    th.restitution = 0.9;
+    th.yieldVelocity = 0.02;
+    sim.setModel(th);
+    std::vector<double> t2;
+    for (int k = 0; k < 400; ++k) t2.push_back(k * 5e-4);
+    const auto b = sim.run(0, 0.0505, t2, 0);
+    REQUIRE(b.impactSpeeds.size() >= 2);
+    const double eOut = b.impactSpeeds[1] / b.impactSpeeds[0];
+    CHECK(eOut == doctest::Approx(0.9 * rasp::thorntonRestitution(b.impactSpeeds[0], 0.02)).epsilon(1e-3));
+}
+
+TEST_CASE("verdict rule: none, a winner, Occam between nested candidates, ambiguity") {
+    rasp::CandidateScore base{"baseline", 0, 2000, 1000, 1200, 1000};
+    // consistent baseline: none, whatever the candidates say
+    CHECK(rasp::decideVerdict(base, {{"a", 1, 990, 1000, 1000, 999}}, 1010, 1000).cause == "none");
+    // a clear winner that is consistent on held-out data
+    const std::vector<rasp::CandidateScore> one = {{"a", 1, 990, 1000, 1000, 999}, {"b", 1, 1900, 1000, 1150, 999}};
+    CHECK(rasp::decideVerdict(base, one, 3200, 2000).cause == "a");
+    // nested: a 2-parameter candidate within the margin of the 1-parameter one loses to it
+    const std::vector<rasp::CandidateScore> nested = {{"a", 1, 990, 1000, 1000, 999}, {"c", 2, 985, 1000, 1000, 998}};
+    CHECK(rasp::decideVerdict(base, nested, 3200, 2000).cause == "a");
+    // two 1-parameter candidates the data cannot tell apart
+    const std::vector<rasp::CandidateScore> amb = {{"a", 1, 990, 1000, 1000, 999}, {"b", 1, 995, 1000, 1000, 999}};
+    CHECK(rasp::decideVerdict(base, amb, 3200, 2000).cause == "unexplained");
+    // best candidate inconsistent on held-out data
+    const std::vector<rasp::CandidateScore> bad = {{"a", 1, 990, 1000, 1190, 999}};
+    CHECK(rasp::decideVerdict(base, bad, 3200, 2000).cause == "unexplained");
+    // chi2 quantile: Wilson–Hilferty vs the tabulated χ²_0.999(100) = 149.45 (Abramowitz & Stegun 26.8)
+    CHECK(rasp::chi2Quantile(100, 0.999) == doctest::Approx(149.45).epsilon(0.005));
+}
+
+namespace {
+
+/// Writes a measurement (YAML + CSV from the truth) and runs the diagnosis on it.
+rasp::Json diagnoseTruth(const rasp::truth::DropTruth& p, uint64_t seed, const std::string& tag) {
+    rasp::test::TempDir dir("diagnose_" + tag);
+    rasp::truth::Camera cam;  // 2000 fps, σ = 20 µm
+    // four drops: two fitted, two held out (small, to keep each end-to-end diagnosis within ~1 minute)
+    const std::vector<double> heights = {0.0405, 0.0605, 0.0805, 0.1005};
+    std::ofstream(dir / "drops.csv") << rasp::truth::dropCsv(p, heights, cam, seed);
+    std::ofstream(dir / "m.yaml") << "kind: drop_test\nscene: " << kScene << "\ndata: drops.csv\nnoise_m: 2.0e-5\n";
+    rasp::DiagnoseOptions o;
+    o.measurementPath = dir / "m.yaml";
+    o.quiet = true;
+    o.resamples = 500;
+    return rasp::runDiagnosis(o);
+}
+
+const rasp::Json& candidate(const rasp::Json& d, const std::string& cause) {
+    for (const rasp::Json& c : d["candidates"].asArray())
+        if (c["cause"].asString() == cause) return c;
+    FAIL("no candidate " << cause);
+    return d;
+}
+
+void requireGain(const rasp::Json& d) {
+    CHECK(d["gain"]["reduction"].asDouble() > 0);
+    CHECK(d["gain"]["ci95"][0].asDouble() > 0);
+}
+
+/// Seeded random magnitude in [lo, hi].
+double draw(std::mt19937_64& g, double lo, double hi) { return lo + (hi - lo) * (double(g() >> 11) / 9007199254740992.0); }
+
+}  // namespace
+
+TEST_CASE("diagnose drop_test: clean data give none (several seeds)") {
+    const int seeds = rasp::test::quickMode() ? 1 : 2;
+    for (int s = 0; s < seeds; ++s) {
+        rasp::truth::DropTruth p;  // e = 0.65 as in the scene, vacuum
+        const rasp::Json d = diagnoseTruth(p, 100 + s, "clean");
+        INFO("seed " << s << ": " << d["verdict_reason"].asString());
+        CHECK(d["verdict"].asString() == "none");
+    }
+}
+
+TEST_CASE("diagnose drop_test: hidden restitution offset is found and recalibrated") {
+    std::mt19937_64 g(7);
+    rasp::truth::DropTruth p;
+    p.restitution = draw(g, 0.5, 0.6);  // the scene says 0.65
+    const rasp::Json d = diagnoseTruth(p, 11, "offset");
+    INFO(d["verdict_reason"].asString());
+    CHECK(d["verdict"].asString() == "restitution_offset");
+    // recovered within 0.003 (the DEM realises its input e to ≈ 2e-4 at the diagnosis' contact step)
+    CHECK(candidate(d, "restitution_offset")["parameters"]["restitution"].asDouble() ==
+          doctest::Approx(p.restitution).epsilon(0.005));
+    requireGain(d);
+}
+
+TEST_CASE("diagnose drop_test: hidden air drag is found and its scale recovered") {
+    std::mt19937_64 g(8);
+    rasp::truth::DropTruth p;
+    p.fluidDensity = draw(g, 0.9, 1.3);  // air between 1500 m altitude and a cold day
+    const rasp::Json d = diagnoseTruth(p, 12, "drag");
+    INFO(d["verdict_reason"].asString());
+    CHECK(d["verdict"].asString() == "air_drag");
+    // the fitted C_d scale times the assumed air density recovers the truth's ρ_f within 10 %
+    CHECK(candidate(d, "air_drag")["parameters"]["drag_coefficient_scale"].asDouble() * 1.204 ==
+          doctest::Approx(p.fluidDensity).epsilon(0.10));
+    requireGain(d);
+}
+
+TEST_CASE("diagnose drop_test: hidden velocity-dependent restitution is found") {
+    if (rasp::test::quickMode()) return;
+    std::mt19937_64 g(9);
+    rasp::truth::DropTruth p;
+    p.restitution = draw(g, 0.9, 0.98);
+    p.yieldVelocity = std::exp(draw(g, std::log(0.005), std::log(0.03)));
+    const rasp::Json d = diagnoseTruth(p, 13, "vdr");
+    INFO(d["verdict_reason"].asString());
+    CHECK(d["verdict"].asString() == "velocity_dependent_restitution");
+    const rasp::Json& c = candidate(d, "velocity_dependent_restitution");
+    CHECK(c["parameters"]["yield_velocity"].asDouble() == doctest::Approx(p.yieldVelocity).epsilon(0.25));
+    requireGain(d);
+}
+
+TEST_CASE("diagnose drop_test: an effect outside the vocabulary gives unexplained") {
+    // A constant sideways acceleration (e.g. a tilted camera or an air current): no candidate moves x.
+    std::mt19937_64 g(10);
+    rasp::truth::DropTruth p;
+    p.extraAx = draw(g, 0.05, 0.2);
+    const rasp::Json d = diagnoseTruth(p, 14, "sideways");
+    INFO(d["verdict_reason"].asString());
+    CHECK(d["verdict"].asString() == "unexplained");
+}

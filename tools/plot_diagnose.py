@@ -1,0 +1,123 @@
+#!/usr/bin/env python3
+"""Plots of `sandbox diagnose` (docs/diagnose.md) from OUT/diagnosis.json and OUT/diagnosis_plot_data.json.
+
+diagnosis_tracks.png      measured z(t) of every drop with the baseline and the extended model
+diagnosis_residuals.png   data − model vs time, baseline and extended (held-out drops marked)
+diagnosis_restitution.png apparent restitution per bounce vs impact speed (from parabolas fitted to the
+                          measured flights) with the e(v) laws of the baseline and the restitution candidates
+Usage: plot_diagnose.py OUT
+"""
+import json
+import os
+import sys
+
+import matplotlib
+
+matplotlib.use("Agg")
+import matplotlib.pyplot as plt  # noqa: E402
+import numpy as np  # noqa: E402
+
+sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
+from plot_common import FIGSIZE, note, save_atomic  # noqa: E402
+
+
+def flights(t, z, r):
+    """Split a drop at its bounces (local minima near the plate) into flight segments."""
+    idx = [i for i in range(1, len(z) - 1) if z[i] <= z[i - 1] and z[i] < z[i + 1] and z[i] < r + 2e-3]
+    cuts = [0] + idx + [len(z)]
+    return [(cuts[k], cuts[k + 1]) for k in range(len(cuts) - 1)]
+
+
+def apparent_restitution(t, z, r, g):
+    """(impact speed, e) per bounce: parabolas fitted to the flights on each side of a bounce."""
+    out = []
+    segs = flights(t, z, r)
+    fits = []
+    for a, b in segs:
+        if b - a < 6:
+            fits.append(None)
+            continue
+        fits.append(np.polyfit(t[a:b], z[a:b], 2))
+    for k in range(len(segs) - 1):
+        p, q = fits[k], fits[k + 1]
+        if p is None or q is None:
+            continue
+        # impact where the falling parabola reaches z = r
+        roots = np.roots([p[0], p[1], p[2] - r])
+        roots = [x.real for x in roots if abs(x.imag) < 1e-12 and t[segs[k][0]] <= x.real <= t[segs[k + 1][0]] + 1e-3]
+        if not roots:
+            continue
+        tb = max(roots)
+        vin = -(2 * p[0] * tb + p[1])
+        vout = 2 * q[0] * tb + q[1]
+        if vin > 0:
+            out.append((vin, vout / vin))
+    return out
+
+
+def main(out_dir):
+    with open(os.path.join(out_dir, "diagnosis.json")) as f:
+        d = json.load(f)
+    with open(os.path.join(out_dir, "diagnosis_plot_data.json")) as f:
+        pd = json.load(f)
+    written = []
+    verdict = d["verdict"]
+    ext = d["gain"]["model"]
+    drops = pd["drops"]
+
+    fig, ax = plt.subplots(figsize=FIGSIZE)
+    for k, dr in enumerate(drops):
+        t = np.array(dr["t"])
+        c = "C%d" % (k % 10)
+        ax.plot(t, 1e3 * np.array(dr["z"]), ".", ms=2, color=c, label="data" if k == 0 else None)
+        ax.plot(t, 1e3 * np.array(dr["z_baseline"]), "-", lw=0.8, color="k", label="baseline" if k == 0 else None)
+        if ext != "baseline":
+            ax.plot(t, 1e3 * np.array(dr["z_extended"]), "--", lw=0.8, color="r",
+                    label=ext + " (fitted)" if k == 0 else None)
+    ax.set_xlabel("time since release [s]")
+    ax.set_ylabel("centre height z [mm]")
+    ax.set_title("drops: data vs baseline vs extended model (verdict: %s)" % verdict)
+    ax.legend()
+    save_atomic(fig, out_dir, "diagnosis_tracks.png", written)
+
+    fig, axs = plt.subplots(2, 1, figsize=(FIGSIZE[0], FIGSIZE[1] * 1.3), sharex=True)
+    for k, dr in enumerate(drops):
+        t = np.array(dr["t"])
+        z = np.array(dr["z"])
+        style = "x" if dr["heldout"] else "."
+        axs[0].plot(t, 1e6 * (z - np.array(dr["z_baseline"])), style, ms=2, label="drop %s%s" % (dr["id"], " (held out)" if dr["heldout"] else ""))
+        axs[1].plot(t, 1e6 * (z - np.array(dr["z_extended"])), style, ms=2)
+    s = 1e6 * d["noise_m"]
+    for a in axs:
+        a.axhspan(-s, s, color="0.85", zorder=0)
+        a.set_ylabel("residual [µm]")
+    axs[0].set_title("data − baseline (grey: ±1σ noise)")
+    axs[1].set_title("data − %s" % ext)
+    axs[1].set_xlabel("time since release [s]")
+    axs[0].legend(fontsize=7, ncol=2)
+    save_atomic(fig, out_dir, "diagnosis_residuals.png", written)
+
+    fig, ax = plt.subplots(figsize=FIGSIZE)
+    r, g = pd["radius"], pd["gravity"]
+    pts = []
+    for dr in drops:
+        pts += apparent_restitution(np.array(dr["t"]), np.array(dr["z"]), r, g)
+    if pts:
+        v, e = zip(*pts)
+        ax.plot(v, e, "o", label="data (parabolas per flight)")
+    vs = np.array(pd["law_speeds"])
+    for law in pd["laws"]:
+        ax.plot(vs, law["e"], "-", label=law["cause"])
+    ax.set_xlabel("impact speed [m/s]")
+    ax.set_ylabel("restitution e [-]")
+    ax.set_title("restitution vs impact speed")
+    ax.legend()
+    save_atomic(fig, out_dir, "diagnosis_restitution.png", written)
+    for w in written:
+        note("wrote " + w)
+
+
+if __name__ == "__main__":
+    if len(sys.argv) != 2:
+        sys.exit("usage: plot_diagnose.py OUT")
+    main(sys.argv[1])

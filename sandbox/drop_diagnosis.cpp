@@ -48,7 +48,6 @@ struct Drop {
     const MeasuredSeries* data = nullptr;
     double x0 = 0;        ///< release x: the mean of the tracked x (the model keeps x constant) [m]
     double z0Start = 0;   ///< release height the profiling starts from [m]
-    std::vector<double> jac;  ///< ∂z_sim/∂z0 at the baseline (finite difference) [-]
     std::vector<double> invVar;  ///< 1/(σ² + σ_num,k²) per sample [1/m²]
 };
 
@@ -85,22 +84,11 @@ public:
     const Drop& drop(size_t i) const { return drops_[i]; }
     double sigma() const { return sigma_; }
 
-    /// Jacobians of z in the release height at the baseline; the start heights become the baseline's
-    /// profiled ones (so candidates start their profiling from there).
+    /// Baseline fits (release heights profiled) and the simulator's numerical uncertainty.
     void prepareBaseline() {
         sim_.setModel({});
-        const int n = int(drops_.size());
-        parallelFor(n, sim_.threads(), [&](int i, int th) {
-            Drop& d = drops_[size_t(i)];
-            const double h = 2e-5;
-            const auto a = sim_.run(d.x0, d.z0Start, d.data->t, th);
-            const auto b = sim_.run(d.x0, d.z0Start + h, d.data->t, th);
-            d.jac.resize(a.z.size());
-            for (size_t k = 0; k < a.z.size(); ++k) d.jac[k] = (b.z[k] - a.z[k]) / h;
-        });
         for (Drop& d : drops_) d.invVar.assign(d.data->t.size(), 1.0 / (sigma_ * sigma_));
         const auto fits = fitAll(allIndices());
-        for (size_t i = 0; i < drops_.size(); ++i) drops_[i].z0Start = fits[i].z0;
         // Numerical uncertainty of the simulator: the baseline again with contacts at half the step;
         // the error at the working step is ≈ 2× the change (first-order convergence), added to the
         // noise variance sample by sample.
@@ -149,19 +137,21 @@ public:
 
 private:
     DropFit fitOne(const Drop& d, int thread) const {
-        // Gauss–Newton in the release height with the baseline Jacobian (up to 2 updates; stops when the
-        // update is below 5 % of the noise).
+        // The release height is profiled on the fall before the first impact, where ∂z/∂z_0 = 1 exactly
+        // for every candidate (gravity and drag do not depend on height): one linear update, the mean
+        // residual there. Bounce samples would make the update depend on impact-time shifts.
         const MeasuredSeries& s = *d.data;
-        double jj = 0;
-        for (double j : d.jac) jj += j * j;
         DropFit f;
         f.z0 = d.z0Start;
-        for (int it = 0; it < 3; ++it) {
+        for (int it = 0; it < 2; ++it) {
             f.traj = sim_.run(d.x0, f.z0, s.t, thread);
-            double rj = 0;
-            for (size_t k = 0; k < s.t.size(); ++k) rj += (s.z[k] - f.traj.z[k]) * d.jac[k];
-            const double step = jj > 0 ? rj / jj : 0.0;
-            if (it == 2 || std::abs(step) < 0.05 * sigma_) break;
+            double sum = 0, cnt = 0;
+            for (size_t k = 0; k < s.t.size() && s.t[k] < f.traj.firstImpactTime - 1e-3; ++k) {
+                sum += s.z[k] - f.traj.z[k];
+                cnt += 1;
+            }
+            const double step = cnt > 0 ? sum / cnt : 0.0;
+            if (it == 1 || std::abs(step) < 0.02 * sigma_ / std::sqrt(std::max(cnt, 1.0))) break;
             f.z0 += std::clamp(step, -1e-3, 1e-3);
         }
         f.sse = 0;
@@ -455,7 +445,7 @@ Json diagnoseDropTest(const Measurement& m, const DiagnoseSettings& settings) {
     pd["laws"] = laws;
     out["plot_data"] = pd;
     out["wall_time_s"] = std::chrono::duration<double>(std::chrono::steady_clock::now() - wall0).count();
-    out["threads"] = omp_get_max_threads();
+    out["threads"] = sim.threads();  // simulator workers (drop_simulator.cpp: one for now)
     return out;
 }
 

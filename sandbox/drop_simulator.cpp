@@ -90,7 +90,6 @@ DropTrajectory DropSimulator::run(double x0, double z0, const std::vector<double
     w.time = 0;
     w.dt = dtScene;
     sim.prepare();
-    const double g = w.gravity.norm();
     const double r = w.radius[0];
     DropTrajectory out;
     out.x.resize(times.size());
@@ -151,6 +150,7 @@ DropTrajectory DropSimulator::run(double x0, double z0, const std::vector<double
         if (nowContact && !inContact) {
             const Vec3 n = w.toolContacts[0][0].normal;
             out.impactSpeeds.push_back(std::max(0.0, -vBefore.dot(n)));
+            if (out.impactSpeeds.size() == 1) out.firstImpactTime = tPrev;
         }
         inContact = nowContact;
         contactSteps = nowContact ? contactSteps + 1 : 0;

@@ -42,6 +42,7 @@ struct DropModel {
 struct DropTrajectory {
     std::vector<double> x, z;  ///< [m]
     std::vector<double> impactSpeeds;  ///< normal speed at each first touch of a tool [m/s]
+    double firstImpactTime = 1e300;    ///< time of the first touch [s] (1e300: none)
 };
 
 class DropSimulator {

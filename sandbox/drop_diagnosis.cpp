@@ -293,7 +293,7 @@ Json diagnoseDropTest(const Measurement& m, const DiagnoseSettings& settings) {
         auto f = [&](const std::vector<double>& u) { return prob.chi2(c.model(u), train); };
         Minimum best;
         if (c.lo.size() == 1)
-            best = minimize1D([&](double u) { return f({u}); }, c.lo[0], c.hi[0], 7, 2e-3 * (c.hi[0] - c.lo[0]));
+            best = minimize1D([&](double u) { return f({u}); }, c.lo[0], c.hi[0], 7, 1e-5 * (c.hi[0] - c.lo[0]));
         else
             best = minimizeBox(f, c.lo, c.hi, 3, 0.1, 36);
         const double dofTrain = nTrain - nuisPerDrop * double(train.size()) - double(c.lo.size());

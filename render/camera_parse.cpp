@@ -1,6 +1,9 @@
 #include "render/camera_parse.h"
 
+#include <algorithm>
 #include <cmath>
+#include <cstdio>
+#include <string>
 
 namespace rasp {
 
@@ -98,6 +101,84 @@ CameraDef parseCameraDef(const YamlNode& n) {
         n.fail(p->message);
     }
     return d;
+}
+
+std::vector<CameraDef> parseCameraList(const YamlNode& n, double dt, const std::vector<std::string>& toolNames) {
+    n.expectSequence();
+    std::vector<CameraDef> out;
+    std::vector<YamlNode> names;
+    for (const YamlNode& c : n.items()) {
+        CameraDef def = parseCameraDef(c);
+        for (const YamlNode& prev : names)
+            if (prev.asString() == def.name)
+                c.at("name", "").fail("duplicate camera name '" + def.name + "' (also used at " + prev.where() + ")");
+        if (c.has("name")) names.push_back(c.at("name", ""));
+        // A frame interval shorter than a step cannot be honoured: frames would repeat states.
+        if (def.fps * dt > 1.0 + 1e-9)
+            c.at("fps", "").fail("expected a frame rate of at most 1/time.dt = " + std::to_string(1.0 / dt) +
+                                 " frames/s (one frame per step), found " + c.at("fps", "").describe());
+        for (const std::string& t : def.hideTools)
+            if (std::find(toolNames.begin(), toolNames.end(), t) == toolNames.end())
+                c.at("hide_tools", "").fail("expected names of tools " + quotedList(toolNames) + ", found '" + t + "'");
+        out.push_back(std::move(def));
+    }
+    return out;
+}
+
+namespace {
+/// Shortest text that reads back as exactly `v` (YAML and strtod agree on it).
+std::string exactNumber(double v) {
+    char b[40];
+    for (int digits = 15; digits <= 17; ++digits) {
+        std::snprintf(b, sizeof b, "%.*g", digits, v);
+        if (std::strtod(b, nullptr) == v) break;
+    }
+    std::string s = b;
+    // "1e-05" is a YAML 1.2 float only with a dot or digits around the e in some readers: keep yaml-cpp
+    // and humans happy by always writing a mantissa with a dot when there is an exponent.
+    const size_t e = s.find('e');
+    if (e != std::string::npos && s.find('.') == std::string::npos) s.insert(e, ".0");
+    return s;
+}
+std::string vec3Text(const Vec3& v) {
+    return "[" + exactNumber(v.x()) + ", " + exactNumber(v.y()) + ", " + exactNumber(v.z()) + "]";
+}
+std::string colorText(Rgb8 c) {
+    char b[16];
+    std::snprintf(b, sizeof b, "\"#%02x%02x%02x\"", c.r, c.g, c.b);
+    return b;
+}
+}  // namespace
+
+std::string cameraListYaml(const std::vector<CameraDef>& cameras) {
+    std::string y = "cameras:\n";
+    for (const CameraDef& d : cameras) {
+        y += "  - name: " + d.name + "\n";
+        y += "    position: " + vec3Text(d.position) + "\n";
+        y += "    look_at: " + vec3Text(d.lookAt) + "\n";
+        y += "    up: " + vec3Text(d.up) + "\n";
+        if (d.verticalFovDeg) y += "    vertical_fov_deg: " + exactNumber(*d.verticalFovDeg) + "\n";
+        if (d.focalLengthMm) y += "    focal_length_mm: " + exactNumber(*d.focalLengthMm) + "\n";
+        if (d.sensorHeightMm) y += "    sensor_height_mm: " + exactNumber(*d.sensorHeightMm) + "\n";
+        if (d.sensorWidthMm) y += "    sensor_width_mm: " + exactNumber(*d.sensorWidthMm) + "\n";
+        y += "    resolution: [" + std::to_string(d.width) + ", " + std::to_string(d.height) + "]\n";
+        y += "    fps: " + exactNumber(d.fps) + "\n";
+        y += "    exposure_s: " + exactNumber(d.exposureS) + "\n";
+        y += "    subframes: " + std::to_string(d.subframes) + "\n";
+        const ParticleColoring& c = d.coloring;
+        y += std::string("    color_by: ") +
+             (c.mode == ColorBy::Speed ? "speed" : c.mode == ColorBy::Id ? "id" : "fixed") + "\n";
+        y += "    color: " + colorText(c.fixed) + "\n";
+        y += "    speed_range: [" + exactNumber(c.speedMin) + ", " + exactNumber(c.speedMax) + "]\n";
+        y += "    background: " + colorText(d.background) + "\n";
+        y += std::string("    colorbar: ") + (d.showColorBar ? "true" : "false") + "\n";
+        y += std::string("    timestamp: ") + (d.showTime ? "true" : "false") + "\n";
+        y += "    playback_fps: " + exactNumber(d.playbackFps) + "\n";
+        y += "    hide_tools: [";
+        for (size_t k = 0; k < d.hideTools.size(); ++k) y += (k ? ", " : "") + d.hideTools[k];
+        y += "]\n";
+    }
+    return y;
 }
 
 }  // namespace rasp

@@ -23,6 +23,9 @@
 //
 // Unknown keys are errors (with a did-you-mean suggestion), and every problem that findCameraProblem()
 // reports is located at the key it concerns.
+#include <string>
+#include <vector>
+
 #include "render/camera.h"
 #include "sandbox/yaml_reader.h"
 
@@ -30,5 +33,14 @@ namespace rasp {
 
 /// Reads and validates one camera block. Throws InputError "FILE:LINE (key.path): ...".
 CameraDef parseCameraDef(const YamlNode& node);
+
+/// The scene's `cameras` list: each item a camera block; names unique; fps at most 1/dt (a frame per
+/// step at most); hide_tools only names of `toolNames`.
+std::vector<CameraDef> parseCameraList(const YamlNode& node, double dt, const std::vector<std::string>& toolNames);
+
+/// `cameras:` YAML for `cameras` with every key written out (numbers exact to the last bit), so that
+/// parseCameraList() reads back the same definitions. Saved next to a run's frame states for
+/// `sandbox render` (render/frame_state.h), where the user may edit it.
+std::string cameraListYaml(const std::vector<CameraDef>& cameras);
 
 }  // namespace rasp

@@ -6,7 +6,9 @@
 // so the frame times are exact to ±dt/2 (dt ≤ 1/fps is checked when the scene is read). Frames go to
 // OUT/frames/CAMERA/frame_000123.png, the pinhole calibration to OUT/frames/CAMERA/calibration.yaml,
 // and at the end of the run the frames are encoded to OUT/frames/CAMERA.mp4 (H.264, yuv420p, at the
-// camera's playback_fps) with ffmpeg.
+// camera's playback_fps) with ffmpeg. With saveStates, what each (sub-)frame shows is also saved in
+// OUT/frames/states (render/frame_state.h), and frames are rendered from that saved state, so that
+// `sandbox render OUT` can render them again later, from other viewpoints.
 //
 // State kept across a restart: the next frame's index and the sub-frames of a frame in progress.
 #include <memory>
@@ -14,6 +16,7 @@
 #include <vector>
 
 #include "render/camera.h"
+#include "render/frame_state.h"
 #include "render/image.h"
 #include "sandbox/tri_mesh.h"
 #include "sandbox/world.h"
@@ -22,9 +25,15 @@ namespace rasp {
 
 class OffscreenRenderer;
 
+/// Encodes FRAME_DIR/frame_%06d.png into `mp4` (H.264, yuv420p, bit-exact flags, at playbackFps) with
+/// ffmpeg, through a temporary file renamed at the end. Returns false (after a warning naming the
+/// command) if ffmpeg failed; the PNG frames are complete either way.
+bool encodeFrameVideo(const std::string& frameDir, const std::string& mp4, double playbackFps, long long frames,
+                      bool quiet);
+
 class FrameRecorder {
 public:
-    FrameRecorder(const std::vector<CameraDef>& cameras, const World& w, const std::string& outDir);
+    FrameRecorder(const std::vector<CameraDef>& cameras, const World& w, const std::string& outDir, bool saveStates);
     ~FrameRecorder();
     FrameRecorder(const FrameRecorder&) = delete;
     FrameRecorder& operator=(const FrameRecorder&) = delete;
@@ -60,9 +69,14 @@ private:
     Image renderNow(Camera& c, const World& w);
 
     std::vector<Camera> cams_;
-    std::vector<TriMesh> planePatches_;  ///< per tool: a square patch for an analytic plane (else empty)
+    std::string statesDir() const { return outDir_ + "/frames/states"; }
+
+    FrameScene scene_;                   ///< tool meshes (analytic planes as square patches)
+    FrameState state_;                   ///< the last state rendered (shared by cameras at one step)
+    bool haveState_ = false;
     std::string outDir_;
     double dt_ = 0;
+    bool saveStates_ = false;
     long long framesWritten_ = 0;
     double renderSeconds_ = 0;
 };

@@ -1,5 +1,7 @@
 #include "sandbox/atomic_file.h"
 
+#include "sandbox/errors.h"
+
 #include <fcntl.h>
 #include <sys/stat.h>
 #include <unistd.h>
@@ -7,6 +9,7 @@
 #include <cerrno>
 #include <cstring>
 #include <filesystem>
+#include <fstream>
 #include <stdexcept>
 #include <system_error>
 
@@ -78,6 +81,16 @@ void writeFileAtomic(const std::string& path, std::string_view bytes, bool durab
         ::unlink(tmp.c_str());
         throwErrno("cannot write", path, err);
     }
+}
+
+std::string readWholeFile(const std::string& path) {
+    if (std::filesystem::is_directory(path)) throw InputError("cannot read '" + path + "': it is a directory");
+    std::ifstream in(path, std::ios::binary);
+    if (!in) throw InputError("cannot read '" + path + "': " + std::strerror(errno));
+    std::ostringstream ss;
+    ss << in.rdbuf();
+    if (in.bad()) throw InputError("cannot read '" + path + "': read error");
+    return ss.str();
 }
 
 void ensureDirectory(const std::string& dir) {

@@ -19,6 +19,9 @@ namespace rasp {
 /// (the temporary file is removed).
 void writeFileAtomic(const std::string& path, std::string_view bytes, bool durable = false);
 
+/// The whole file as bytes. Throws InputError "cannot read 'PATH': reason" (a directory, missing, unreadable).
+std::string readWholeFile(const std::string& path);
+
 /// mkdir -p. Throws std::runtime_error naming the path if it cannot be created or is not a directory.
 void ensureDirectory(const std::string& dir);
 

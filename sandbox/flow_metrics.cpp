@@ -6,6 +6,7 @@
 #include <cstring>
 
 #include "sandbox/atomic_file.h"
+#include "sandbox/binary_blob.h"
 #include "sandbox/errors.h"
 #include "sandbox/flow_angles.h"
 #include "sandbox/mesh_collider.h"
@@ -18,33 +19,6 @@ namespace {
 /// Below this speed a cutting that missed the cup counts as back on the bed [m/s] (a resting sphere in
 /// the settled bed moves at ~1 mm/s; see scenes/dual_rasp_bed.yaml).
 constexpr double kRestSpeed = 0.02;
-
-template <class T>
-void put(std::string& b, const T& v) { b.append(reinterpret_cast<const char*>(&v), sizeof v); }
-template <class T>
-void putVec(std::string& b, const std::vector<T>& v) {
-    put(b, uint64_t(v.size()));
-    if (!v.empty()) b.append(reinterpret_cast<const char*>(v.data()), v.size() * sizeof(T));
-}
-struct Reader {
-    const std::string& b;
-    size_t pos = 0;
-    template <class T>
-    void get(T& v) {
-        if (pos + sizeof v > b.size()) throw InputError("restart file: flow-metrics state is corrupt");
-        std::memcpy(&v, b.data() + pos, sizeof v);
-        pos += sizeof v;
-    }
-    template <class T>
-    void getVec(std::vector<T>& v) {
-        uint64_t n = 0;
-        get(n);
-        if (pos + n * sizeof(T) > b.size()) throw InputError("restart file: flow-metrics state is corrupt");
-        v.resize(n);
-        if (n > 0) std::memcpy(static_cast<void*>(v.data()), b.data() + pos, n * sizeof(T));
-        pos += n * sizeof(T);
-    }
-};
 
 Json vec(const Vec3& v) { return Json::array({v.x(), v.y(), v.z()}); }
 
@@ -165,36 +139,36 @@ void FlowMetrics::afterStep(const World& w) {
 }
 
 std::string FlowMetrics::saveState() const {
-    std::string b;
-    putVec(b, side_);
-    putVec(b, recorded_);
-    putVec(b, cuttings_);
-    put(b, windowSteps_);
-    put(b, binSteps_);
-    putVec(b, forceSum_);
-    putVec(b, torqueSum_);
-    putVec(b, binForce_);
-    putVec(b, binTorque_);
-    putVec(b, peakForce_);
-    putVec(b, peakTorque_);
-    return b;
+    BlobWriter b;
+    b.vec(side_);
+    b.vec(recorded_);
+    b.vec(cuttings_);
+    b.pod(windowSteps_);
+    b.pod(binSteps_);
+    b.vec(forceSum_);
+    b.vec(torqueSum_);
+    b.vec(binForce_);
+    b.vec(binTorque_);
+    b.vec(peakForce_);
+    b.vec(peakTorque_);
+    return b.buf;
 }
 
 void FlowMetrics::loadState(const std::string& blob) {
-    Reader r{blob};
+    BlobReader r(blob, "restart file: flow-metrics state");
     const size_t n = side_.size(), nt = forceSum_.size();
-    r.getVec(side_);
-    r.getVec(recorded_);
-    r.getVec(cuttings_);
-    r.get(windowSteps_);
-    r.get(binSteps_);
-    r.getVec(forceSum_);
-    r.getVec(torqueSum_);
-    r.getVec(binForce_);
-    r.getVec(binTorque_);
-    r.getVec(peakForce_);
-    r.getVec(peakTorque_);
-    if (side_.size() != n || recorded_.size() != n || forceSum_.size() != nt || r.pos != blob.size())
+    r.vec(side_);
+    r.vec(recorded_);
+    r.vec(cuttings_);
+    r.pod(windowSteps_);
+    r.pod(binSteps_);
+    r.vec(forceSum_);
+    r.vec(torqueSum_);
+    r.vec(binForce_);
+    r.vec(binTorque_);
+    r.vec(peakForce_);
+    r.vec(peakTorque_);
+    if (side_.size() != n || recorded_.size() != n || forceSum_.size() != nt || !r.atEnd())
         throw InputError("restart file: flow-metrics state does not match the scene");
 }
 

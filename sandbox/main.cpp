@@ -5,6 +5,7 @@
 #include <exception>
 #include <string>
 
+#include "render/render_command.h"
 #include "sandbox/bullet_settings.h"
 #include "sandbox/compare_command.h"
 #include "sandbox/part_generator.h"
@@ -17,6 +18,8 @@ const char* kUsage =
     "       sandbox check SCENE.yaml [--set key.path=value]...\n"
     "       sandbox compare A.yaml B.yaml [C.yaml...] -o OUT [--set key.path=value]... [--reuse]\n"
     "                       [--resamples N] [--quiet]\n"
+    "       sandbox render RUN_DIR [-o OUT] [--cameras FILE.yaml] [--set cameras.N.key=value]... [--camera NAME]...\n"
+    "                      [--no-video] [--quiet]\n"
     "       sandbox make-cutter SPEC.yaml -o OUT.stl\n"
     "       sandbox version\n"
     "\n"
@@ -28,6 +31,9 @@ const char* kUsage =
     "compare  run two or more designs (the first is the baseline) into OUT/NAME and write OUT/compare.md,\n"
     "         compare.json and plots: metric deltas with bootstrap confidence intervals, capture, loads;\n"
     "         --reuse keeps designs that already have OUT/NAME/metrics.json\n"
+    "render   render a run's frames again from the states it saved (RUN_DIR/frames/states), with its cameras\n"
+    "         (RUN_DIR/frames/states/cameras.yaml) or changed ones; writes OUT/CAMERA/frame_*.png,\n"
+    "         calibration.yaml and OUT/CAMERA.mp4 (OUT defaults to RUN_DIR/render)\n"
     "make-cutter  generate a part (type: cutter, cup or guide) from a spec file as a binary STL in mm\n";
 
 /// Options that run and compare share: -o/--out DIR, --set K=V (or --set=K=V), --quiet. Returns true if
@@ -106,6 +112,32 @@ int main(int argc, char** argv) {
             if (o.scenes.size() < 2) return usage("compare needs at least two scene files");
             if (o.outDir.empty()) return usage("compare needs -o OUT");
             return rasp::compareCommand(o);
+        }
+        if (cmd == "render") {
+            rasp::RenderOptions o;
+            for (int a = 2; a < argc; ++a) {
+                const std::string s = argv[a];
+                std::string error;
+                if (sharedOption(argc, argv, a, o.outDir, o.overrides, o.quiet, error)) {
+                    if (!error.empty()) return usage(error.c_str());
+                } else if (s == "--cameras") {
+                    if (++a >= argc) return usage("--cameras needs a YAML file");
+                    o.camerasFile = argv[a];
+                } else if (s == "--camera") {
+                    if (++a >= argc) return usage("--camera needs a camera name");
+                    o.only.push_back(argv[a]);
+                } else if (s == "--no-video") {
+                    o.video = false;
+                } else if (!s.empty() && s[0] == '-') {
+                    return usage(("unknown option '" + s + "'").c_str());
+                } else if (o.runDir.empty()) {
+                    o.runDir = s;
+                } else {
+                    return usage(("unexpected argument '" + s + "'").c_str());
+                }
+            }
+            if (o.runDir.empty()) return usage("render needs the output folder of a run");
+            return rasp::renderCommand(o);
         }
         if (cmd == "run") {
             rasp::RunOptions o;

@@ -29,10 +29,6 @@
 
 namespace rasp {
 
-namespace {
-std::atomic<int> gStopSignal{0};
-void onSignal(int sig) { gStopSignal = sig; }
-
 std::string hms(double s) {
     if (!std::isfinite(s) || s < 0) return "--:--:--";
     const long t = long(s + 0.5);
@@ -40,6 +36,10 @@ std::string hms(double s) {
     std::snprintf(b, sizeof b, "%ld:%02ld:%02ld", t / 3600, (t / 60) % 60, t % 60);
     return b;
 }
+
+namespace {
+std::atomic<int> gStopSignal{0};
+void onSignal(int sig) { gStopSignal = sig; }
 
 std::string stepName(long long step) {
     char b[32];
@@ -312,7 +312,7 @@ int runScene(const RunOptions& opt) {
     std::unique_ptr<FlowMetrics> metrics;
     if (scene.metrics.enabled) metrics = std::make_unique<FlowMetrics>(w, scene.metrics);
     std::unique_ptr<FrameRecorder> frames;
-    if (!scene.cameras.empty()) frames = std::make_unique<FrameRecorder>(scene.cameras, w, opt.outDir);
+    if (!scene.cameras.empty()) frames = std::make_unique<FrameRecorder>(scene.cameras, w, opt.outDir, scene.output.frameStates);
     const std::string restartDir = opt.outDir + "/restart";
 
     std::string resumeCmd = "build/sandbox run " + opt.scenePath + " -o " + opt.outDir;

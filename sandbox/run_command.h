@@ -21,6 +21,9 @@ int runScene(const RunOptions& opt);
 /// command line (for a warning: plots are never the only copy of the numbers).
 std::string runPlotScript(const std::string& script, const std::vector<std::string>& args, bool quiet);
 
+/// "H:MM:SS" for a duration in seconds (progress lines' ETA); "--:--:--" if unknown.
+std::string hms(double seconds);
+
 /// `sandbox check`: validates the scene, builds the world (dt checked) and prints a short report.
 int checkScene(const std::string& scenePath, const std::vector<std::string>& overrides);
 

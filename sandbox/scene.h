@@ -152,6 +152,8 @@ struct OutputDef {
     double restartInterval = 0;     ///< [s]; 0 = only at the end
     double progressInterval = 2.0;  ///< wall seconds between progress lines
     bool plots = true;              ///< PNG plots of metrics.json (tools/plot_metrics.py, matplotlib)
+    bool frameStates = true;        ///< save what the cameras' frames show (OUT/frames/states), so that
+                                    ///< `sandbox render` can render them again (render/frame_state.h)
 };
 
 /// A virtual calibration experiment measured during the run, reported in summary.json.

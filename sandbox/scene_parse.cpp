@@ -418,13 +418,14 @@ private:
     }
 
     void parseOutput(const YamlNode& n) {
-        n.expectMap({"vtk_interval", "load_interval", "restart_interval", "progress_interval", "plots"});
+        n.expectMap({"vtk_interval", "load_interval", "restart_interval", "progress_interval", "plots", "frame_states"});
         OutputDef& o = scene_.output;
         o.vtkInterval = n.optionalDouble("vtk_interval", Range::nonNegative()).value_or(o.vtkInterval);
         o.loadInterval = n.optionalDouble("load_interval", Range::nonNegative()).value_or(o.loadInterval);
         o.restartInterval = n.optionalDouble("restart_interval", Range::nonNegative()).value_or(o.restartInterval);
         o.progressInterval = n.optionalDouble("progress_interval", Range::positive()).value_or(o.progressInterval);
         o.plots = n.optionalBool("plots").value_or(o.plots);
+        o.frameStates = n.optionalBool("frame_states").value_or(o.frameStates);
     }
 
     /// The name held by `n`, which must be one of `names` (defined under `what`, e.g. "tools").
@@ -535,25 +536,7 @@ private:
         m.loadBin = n.optionalDouble("load_bin", Range::positive()).value_or(m.loadBin);
     }
 
-    void parseCameras(const YamlNode& n) {
-        n.expectSequence();
-        std::vector<YamlNode> names;
-        for (const YamlNode& c : n.items()) {
-            CameraDef def = parseCameraDef(c);
-            for (const YamlNode& prev : names)
-                if (prev.asString() == def.name)
-                    c.at("name", "").fail("duplicate camera name '" + def.name + "' (also used at " + prev.where() + ")");
-            if (c.has("name")) names.push_back(c.at("name", ""));
-            // A frame interval shorter than a step cannot be honoured: frames would repeat states.
-            if (def.fps * scene_.time.dt > 1.0 + 1e-9)
-                c.at("fps", "").fail("expected a frame rate of at most 1/time.dt = " + std::to_string(1.0 / scene_.time.dt) +
-                                     " frames/s (one frame per step), found " + c.at("fps", "").describe());
-            for (const std::string& t : def.hideTools)
-                if (std::find(toolNames_.begin(), toolNames_.end(), t) == toolNames_.end())
-                    c.at("hide_tools", "").fail("expected names of tools " + quotedList(toolNames_) + ", found '" + t + "'");
-            scene_.cameras.push_back(def);
-        }
-    }
+    void parseCameras(const YamlNode& n) { scene_.cameras = parseCameraList(n, scene_.time.dt, toolNames_); }
 
     /// Number of spheres in the world if it is known before the world is built (no packing-fraction or
     /// file groups). The world numbers clump spheres first, then the particle groups in file order.

@@ -8,6 +8,7 @@
 #include <sstream>
 
 #include "sandbox/atomic_file.h"
+#include "sandbox/binary_blob.h"
 #include "sandbox/bullet_settings.h"
 #include "sandbox/errors.h"
 #include "sandbox/timestep_check.h"
@@ -242,43 +243,11 @@ double Simulation::elasticEnergy() const {
 namespace {
 constexpr char kMagic[8] = {'R', 'A', 'S', 'P', 'R', 'S', 'T', '1'};
 
-struct Out {
-    std::string buf;
-    template <class T>
-    void pod(const T& v) { buf.append(reinterpret_cast<const char*>(&v), sizeof(T)); }
-    template <class T>
-    void vec(const std::vector<T>& v) {
-        pod(uint64_t(v.size()));
-        if (!v.empty()) buf.append(reinterpret_cast<const char*>(v.data()), v.size() * sizeof(T));
-    }
-    void str(const std::string& s) { pod(uint64_t(s.size())); buf += s; }
-};
-
-struct In {
-    const std::string& buf;
-    size_t pos = 0;
-    std::string path;
-    void need(size_t n) {
-        if (pos + n > buf.size()) throw InputError("restart file '" + path + "' is truncated or corrupt");
-    }
-    template <class T>
-    void pod(T& v) { need(sizeof(T)); std::memcpy(static_cast<void*>(&v), buf.data() + pos, sizeof(T)); pos += sizeof(T); }
-    template <class T>
-    void vec(std::vector<T>& v) {
-        uint64_t n = 0;
-        pod(n);
-        need(n * sizeof(T));
-        v.resize(n);
-        if (n > 0) std::memcpy(static_cast<void*>(v.data()), buf.data() + pos, n * sizeof(T));
-        pos += n * sizeof(T);
-    }
-    void str(std::string& s) { uint64_t n = 0; pod(n); need(n); s.assign(buf, pos, n); pos += n; }
-};
 }  // namespace
 
 void Simulation::saveRestart(const std::string& path, const std::string& observerBlob) const {
     const World& w = world_;
-    Out o;
+    BlobWriter o;
     o.buf.append(kMagic, 8);
     o.pod(uint64_t(w.size()));
     o.pod(w.dt);
@@ -300,15 +269,10 @@ void Simulation::saveRestart(const std::string& path, const std::string& observe
 }
 
 std::string Simulation::loadRestart(const std::string& path) {
-    std::ifstream f(path, std::ios::binary);
-    if (!f) throw InputError("cannot read restart file '" + path + "'");
-    std::stringstream ss;
-    ss << f.rdbuf();
-    const std::string buf = ss.str();
-    In in{buf, 0, path};
-    in.need(8);
-    if (std::memcmp(buf.data(), kMagic, 8) != 0) throw InputError("'" + path + "' is not a rasp-dem restart file");
-    in.pos = 8;
+    const std::string buf = readWholeFile(path);
+    if (buf.size() < 8 || std::memcmp(buf.data(), kMagic, 8) != 0)
+        throw InputError("'" + path + "' is not a rasp-dem restart file");
+    BlobReader in(buf, "restart file '" + path + "'", 8);
     World& w = world_;
     uint64_t n = 0;
     double dt = 0;

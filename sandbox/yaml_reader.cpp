@@ -1,5 +1,7 @@
 #include "sandbox/yaml_reader.h"
 
+#include "sandbox/atomic_file.h"
+
 #include <algorithm>
 #include <cctype>
 #include <cerrno>
@@ -450,12 +452,7 @@ YamlDocument YamlDocument::fromString(const std::string& text, const std::string
 }
 
 YamlDocument YamlDocument::fromFile(const std::string& path) {
-    if (std::filesystem::is_directory(path)) throw InputError("cannot read '" + path + "': it is a directory");
-    std::ifstream in(path, std::ios::binary);
-    if (!in) throw InputError("cannot read '" + path + "': " + std::strerror(errno));
-    std::ostringstream text;
-    text << in.rdbuf();
-    return fromString(text.str(), path);
+    return fromString(readWholeFile(path), path);
 }
 
 YamlNode YamlDocument::root() const { return YamlNode(root_, source_, "", root_.Mark()); }

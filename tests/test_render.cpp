@@ -7,7 +7,6 @@
 #include <unistd.h>
 #include <yaml-cpp/yaml.h>
 
-#include <chrono>
 #include <cmath>
 #include <cstdlib>
 #include <filesystem>
@@ -696,49 +695,4 @@ TEST_CASE("camera calibration file holds OpenCV intrinsics and extrinsics that r
     }
     CHECK(y["camera_name"].as<std::string>() == "test");
     CHECK(contains(y["pixel_convention"].as<std::string>(), "(u, v) = (i, j)"));
-}
-
-TEST_CASE("render benchmark" * doctest::skip()) {
-    // 40 000 spheres of 0.5 mm radius at random in an 80 × 20 × 12 mm box, two 3 000-triangle cylinders
-    // (44 mm cutters, axes along y) at 1280 × 800, coloured by speed, with time stamp and colour bar.
-    // Run by hand: rasp_tests -tc='render benchmark' --no-skip
-    const int w = 1280, h = 800;
-    const CameraDef def = fovCamera({0.0, -0.17, 0.012}, {0.0, 0.0, 0.002}, {0, 0, 1}, 19, w, h);
-    const PinholeCamera cam = PinholeCamera::fromDef(def);
-    std::mt19937_64 rng(42);
-    std::uniform_real_distribution<double> ux(-0.040, 0.040), uy(-0.010, 0.010), uz(0.0, 0.012), us(0.0, 5.0);
-    FrameContent fc;
-    ParticleColoring coloring;
-    for (int i = 0; i < 40000; ++i) {
-        fc.sphereCenters.push_back({ux(rng), uy(rng), uz(rng)});
-        fc.sphereRadii.push_back(0.0005);
-        fc.sphereColors.push_back(particleColor(coloring, i, us(rng)));
-    }
-    const TriMesh cutter = makeCylinderMesh(0.022, 0.012, 750);  // 4 · 750 = 3 000 triangles
-    REQUIRE(cutter.triangles.size() == 3000);
-    const Mat3 axisAlongY = Eigen::AngleAxisd(kPi / 2, Vec3::UnitX()).toRotationMatrix();
-    fc.meshes.push_back({&cutter, axisAlongY, Vec3(-0.023, 0.0, -0.012), Rgb8{170, 175, 185}, false});
-    fc.meshes.push_back({&cutter, axisAlongY, Vec3(0.023, 0.0, -0.012), Rgb8{170, 175, 185}, false});
-    fc.colorBar = ColorBarSpec{0.0, 5.0, "speed [m/s]"};
-
-    OffscreenRenderer renderer(w, h);
-    MESSAGE(renderer.glDescription());
-    auto framesPerSecond = [&](int frames) {
-        fc.overlayLines = {formatTimeStamp(0)};
-        renderer.render(cam, fc);  // llvmpipe compiles the shader variants on first use
-        const auto t0 = std::chrono::steady_clock::now();
-        for (int k = 0; k < frames; ++k) {
-            fc.overlayLines = {formatTimeStamp(k * 1e-4)};
-            renderer.render(cam, fc);
-        }
-        return frames / std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
-    };
-    const double culled = framesPerSecond(20);
-    const RenderStats stats = renderer.lastStats();
-    const std::string png = (fs::temp_directory_path() / "rasp_render_bench.png").string();
-    writePng(renderer.render(cam, fc), png);
-    renderer.setOcclusionCulling(false);
-    const double all = framesPerSecond(5);
-    MESSAGE(culled << " frames/s at 1280 x 800, 40 000 spheres + 2 x 3 000 triangles (" << stats.spheresDrawn
-                   << " spheres drawn after occlusion culling; " << all << " frames/s drawing all; " << png << ")");
 }

@@ -195,3 +195,31 @@ TEST_CASE("a truncated frame-state file is an error naming it") {
     CHECK_THROWS_WITH_AS(rasp::decodeFrameState("not a state", "x.bin"),
                          doctest::Contains("not a rasp-dem frame-state file"), rasp::InputError);
 }
+
+TEST_CASE("a resumed run with a blurred camera saves the same frames and states as an uninterrupted run") {
+    const std::string dir = "build/test_out/render_cmd_resume";
+    rasp::ensureDirectory("build/test_out");
+    rasp::ensureDirectory(dir);
+    rasp::writeFileAtomic(dir + "/scene.yaml", kScene);
+    // Motion blur (two sub-frames over 0.4 ms) and a cut at 4.2 ms, between the two sub-frames of frame 4.
+    const std::vector<std::string> blur = {"cameras.0.exposure_s=4.0e-4", "cameras.0.subframes=2"};
+    std::vector<std::string> cut = blur;
+    cut.push_back("time.duration=0.0042");
+    REQUIRE(rasp::test::runQuiet(dir + "/scene.yaml", dir + "/full", blur) == 0);
+    REQUIRE(rasp::test::runQuiet(dir + "/scene.yaml", dir + "/cut", cut) == 0);
+    REQUIRE(rasp::test::runQuiet(dir + "/scene.yaml", dir + "/cut", blur, true) == 0);
+    std::vector<std::string> files;
+    for (const auto& e : fs::directory_iterator(dir + "/full/frames/states")) files.push_back(e.path().filename().string());
+    CHECK(files.size() == 2 + 2 * 10);  // tools.bin, cameras.yaml, two sub-frame states for frames 0..9
+    for (const std::string& f : files)
+        CHECK_MESSAGE(slurp(dir + "/full/frames/states/" + f) == slurp(dir + "/cut/frames/states/" + f), f);
+    for (int k = 0; k < 10; ++k) {
+        char name[40];
+        std::snprintf(name, sizeof name, "/frames/side/frame_%06d.png", k);
+        CHECK_MESSAGE(slurp(dir + "/full" + name) == slurp(dir + "/cut" + name), "frame " << k);
+    }
+    rasp::RenderOptions o = options(dir + "/cut", dir + "/again");
+    o.video = false;
+    REQUIRE(rasp::renderCommand(o) == 0);
+    CHECK(slurp(dir + "/full/frames/side/frame_000004.png") == slurp(dir + "/again/side/frame_000004.png"));
+}

@@ -25,6 +25,8 @@ find_package(yaml-cpp REQUIRED)
 find_package(assimp REQUIRED)
 find_package(OpenMP REQUIRED)
 find_package(doctest REQUIRED)
+# `sandbox sweep` shares its cases among MPI ranks under mpirun (OpenMPI from Debian: libopenmpi-dev).
+find_package(MPI REQUIRED COMPONENTS CXX)
 
 # Git version for summary.json
 execute_process(COMMAND git describe --always --dirty --tags
@@ -46,7 +48,7 @@ target_include_directories(rasp_core PUBLIC ${CMAKE_SOURCE_DIR})
 target_compile_definitions(rasp_core PUBLIC RASP_GIT_VERSION="${RASP_GIT_VERSION}"
   RASP_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
 target_link_libraries(rasp_core PUBLIC Eigen3::Eigen yaml-cpp assimp::assimp PkgConfig::BULLET OpenMP::OpenMP_CXX
-  PkgConfig::OSMESA PkgConfig::PNG)
+  PkgConfig::OSMESA PkgConfig::PNG MPI::MPI_CXX)
 
 add_executable(sandbox sandbox/main.cpp)
 target_link_libraries(sandbox PRIVATE rasp_core)
@@ -58,6 +60,9 @@ include(doctest)
 file(GLOB TEST_SOURCES CONFIGURE_DEPENDS ${CMAKE_SOURCE_DIR}/tests/*.cpp)
 add_executable(rasp_tests ${TEST_SOURCES})
 target_link_libraries(rasp_tests PRIVATE rasp_core doctest::doctest)
+# The sweep tests run cases through the sandbox binary.
+add_dependencies(rasp_tests sandbox)
+target_compile_definitions(rasp_tests PRIVATE RASP_SANDBOX_EXE="$<TARGET_FILE:sandbox>")
 doctest_discover_tests(rasp_tests WORKING_DIRECTORY ${CMAKE_SOURCE_DIR} ADD_LABELS 1)
 
 file(GLOB BENCH_SOURCES CONFIGURE_DEPENDS ${CMAKE_SOURCE_DIR}/bench/*.cpp)

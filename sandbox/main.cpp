@@ -10,6 +10,7 @@
 #include "sandbox/part_generator.h"
 #include "sandbox/errors.h"
 #include "sandbox/run_command.h"
+#include "sandbox/sweep_command.h"
 
 namespace {
 const char* kUsage =
@@ -17,6 +18,8 @@ const char* kUsage =
     "       sandbox check SCENE.yaml [--set key.path=value]...\n"
     "       sandbox compare A.yaml B.yaml [C.yaml...] -o OUT [--set key.path=value]... [--reuse]\n"
     "                       [--resamples N] [--quiet]\n"
+    "       sandbox sweep SWEEP.yaml -o OUT [-j N] [--set key.path=value]... [--max-cases N] [--no-plots]\n"
+    "                     [--quiet]        (also under mpirun: cases shared among the ranks)\n"
     "       sandbox make-cutter SPEC.yaml -o OUT.stl\n"
     "       sandbox version\n"
     "\n"
@@ -28,6 +31,9 @@ const char* kUsage =
     "compare  run two or more designs (the first is the baseline) into OUT/NAME and write OUT/compare.md,\n"
     "         compare.json and plots: metric deltas with bootstrap confidence intervals, capture, loads;\n"
     "         --reuse keeps designs that already have OUT/NAME/metrics.json\n"
+    "sweep    sensitivity analysis (docs/sensitivity.md): runs every case of the sweep into OUT/cases/ (-j at\n"
+    "         once; finished cases are skipped, so a re-run resumes), then writes OUT/sensitivity.md, .json,\n"
+    "         cases.csv and plots; --max-cases N stops after N new cases (exit 3; run again to continue)\n"
     "make-cutter  generate a part (type: cutter, cup or guide) from a spec file as a binary STL in mm\n";
 
 /// Options that run and compare share: -o/--out DIR, --set K=V (or --set=K=V), --quiet. Returns true if
@@ -106,6 +112,32 @@ int main(int argc, char** argv) {
             if (o.scenes.size() < 2) return usage("compare needs at least two scene files");
             if (o.outDir.empty()) return usage("compare needs -o OUT");
             return rasp::compareCommand(o);
+        }
+        if (cmd == "sweep") {
+            rasp::SweepOptions o;
+            bool noPlots = false;
+            for (int a = 2; a < argc; ++a) {
+                const std::string s = argv[a];
+                std::string error;
+                if (sharedOption(argc, argv, a, o.outDir, o.overrides, o.quiet, error)) {
+                    if (!error.empty()) return usage(error.c_str());
+                } else if (s == "-j" || s == "--max-cases") {
+                    if (++a >= argc || std::atoi(argv[a]) < 1) return usage((s + " needs a number >= 1").c_str());
+                    (s == "-j" ? o.jobs : o.maxCases) = std::atoi(argv[a]);
+                } else if (s == "--no-plots") {
+                    noPlots = true;
+                } else if (!s.empty() && s[0] == '-') {
+                    return usage(("unknown option '" + s + "'").c_str());
+                } else if (o.sweepPath.empty()) {
+                    o.sweepPath = s;
+                } else {
+                    return usage(("unexpected argument '" + s + "'").c_str());
+                }
+            }
+            o.plots = !noPlots;
+            if (o.sweepPath.empty()) return usage("sweep needs a sweep file");
+            if (o.outDir.empty()) return usage("sweep needs -o OUT");
+            return rasp::sweepCommand(o);
         }
         if (cmd == "run") {
             rasp::RunOptions o;

@@ -19,7 +19,7 @@ const char* kUsage =
     "       sandbox compare A.yaml B.yaml [C.yaml...] -o OUT [--set key.path=value]... [--reuse]\n"
     "                       [--resamples N] [--quiet]\n"
     "       sandbox sweep SWEEP.yaml -o OUT [-j N] [--set key.path=value]... [--max-cases N] [--no-plots]\n"
-    "                     [--quiet]        (also under mpirun: cases shared among the ranks)\n"
+    "                     [--list] [--quiet]        (also under mpirun: cases shared among the ranks)\n"
     "       sandbox make-cutter SPEC.yaml -o OUT.stl\n"
     "       sandbox version\n"
     "\n"
@@ -33,7 +33,8 @@ const char* kUsage =
     "         --reuse keeps designs that already have OUT/NAME/metrics.json\n"
     "sweep    sensitivity analysis (docs/sensitivity.md): runs every case of the sweep into OUT/cases/ (-j at\n"
     "         once; finished cases are skipped, so a re-run resumes), then writes OUT/sensitivity.md, .json,\n"
-    "         cases.csv and plots; --max-cases N stops after N new cases (exit 3; run again to continue)\n"
+    "         cases.csv and plots; --max-cases N stops after N new cases (exit 3; run again to continue);\n"
+    "         --list prints the cases (name and --set options) without running them\n"
     "make-cutter  generate a part (type: cutter, cup or guide) from a spec file as a binary STL in mm\n";
 
 /// Options that run and compare share: -o/--out DIR, --set K=V (or --set=K=V), --quiet. Returns true if
@@ -126,6 +127,8 @@ int main(int argc, char** argv) {
                     (s == "-j" ? o.jobs : o.maxCases) = std::atoi(argv[a]);
                 } else if (s == "--no-plots") {
                     noPlots = true;
+                } else if (s == "--list") {
+                    o.listOnly = true;
                 } else if (!s.empty() && s[0] == '-') {
                     return usage(("unknown option '" + s + "'").c_str());
                 } else if (o.sweepPath.empty()) {

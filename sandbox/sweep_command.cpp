@@ -328,9 +328,14 @@ int sweepCommand(const SweepOptions& opt) {
             if (bedScene.empty()) {
                 repeatSets[size_t(r)] = def.seedKey + "=" + seed;
             } else {
-                // A variant of the bed scene per seed; the bed cache keys it by its content.
-                const std::string variant =
-                    fs::absolute(opt.outDir + "/beds/bed_seed_" + seed + ".yaml").lexically_normal().string();
+                // A variant of the bed scene per seed; the bed cache keys it by its content and names it
+                // by the file's stem, so the variant keeps the bed scene's file name (in a folder per seed)
+                // and a seed equal to the bed scene's own finds the bed already cached.
+                ensureDirectory(opt.outDir + "/beds/seed_" + seed);
+                const std::string variant = fs::absolute(opt.outDir + "/beds/seed_" + seed + "/" +
+                                                         fs::path(bedScene).filename().string())
+                                                .lexically_normal()
+                                                .string();
                 writeFileAtomic(variant, "# Bed of repeat " + std::to_string(r) + " of " + def.file +
                                              " (written by sandbox sweep)\nextends: " + bedScene + "\nset:\n  " +
                                              def.seedKey + ": " + seed + "\n");
@@ -353,6 +358,15 @@ int sweepCommand(const SweepOptions& opt) {
             if (!repeatSets[size_t(r)].empty()) c.overrides.push_back(repeatSets[size_t(r)]);
             cases.push_back(c);
         }
+    if (opt.listOnly) {
+        if (root)
+            for (const Case& c : cases) {
+                std::printf("%s", c.name.c_str());
+                for (const auto& o : c.overrides) std::printf(" --set %s", o.c_str());
+                std::printf("\n");
+            }
+        return 0;
+    }
     if (talk)
         std::fprintf(stderr, "[sweep] %s: %s, %zu parameters, %zu design points x %d repeats = %zu cases, %d ranks x -j %d\n",
                      def.file.c_str(), methodName(def.method), P, points.size(), R, cases.size(), mpi.size, opt.jobs);

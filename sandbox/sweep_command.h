@@ -13,6 +13,7 @@ struct SweepOptions {
     /// batch chunks on a queue with a wall-time limit, and the resume test. 0 = all.
     int maxCases = 0;
     std::string sandboxExe;              ///< the `sandbox` binary the cases run; "" = /proc/self/exe
+    bool listOnly = false;               ///< print the cases (name and overrides) and run nothing
     bool plots = true;
     bool quiet = false;
 };

@@ -48,7 +48,8 @@ struct Reader {
 
 Json vec(const Vec3& v) { return Json::array({v.x(), v.y(), v.z()}); }
 
-/// Histogram, summary, percentiles and user ranges of one metric, as metrics.json stores them.
+}  // namespace
+
 Json metricJson(const std::vector<double>& values, const Summary& s, const Histogram& h,
                 const std::vector<std::pair<double, double>>& ranges, const char* unit) {
     Json j = Json::object();
@@ -81,8 +82,6 @@ Json metricJson(const std::vector<double>& values, const Summary& s, const Histo
     }
     return j;
 }
-
-}  // namespace
 
 FlowMetrics::FlowMetrics(const World& w, const MetricsDef& def) : def_(def) {
     def_.surfaceNormal.normalize();

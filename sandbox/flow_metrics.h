@@ -31,6 +31,15 @@ struct Cutting {
     uint8_t enteredCup = 0;  ///< 1 once it has been inside the capture region
 };
 
+struct Summary;
+struct Histogram;
+
+/// One metric's entry of metrics.json: unit, n, mean, std, min, max, percentiles {5, 25, 50, 75, 95},
+/// histogram {edges, counts} and the fraction of `values` in each user range. Shared with the particle
+/// tracker (sandbox/track_metrics.h), whose metrics.json has the same schema.
+Json metricJson(const std::vector<double>& values, const Summary& s, const Histogram& h,
+                const std::vector<std::pair<double, double>>& ranges, const char* unit);
+
 class FlowMetrics {
 public:
     FlowMetrics(const World& w, const MetricsDef& def);

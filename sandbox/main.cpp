@@ -10,6 +10,7 @@
 #include "sandbox/part_generator.h"
 #include "sandbox/errors.h"
 #include "sandbox/run_command.h"
+#include "sandbox/track_command.h"
 
 namespace {
 const char* kUsage =
@@ -17,6 +18,7 @@ const char* kUsage =
     "       sandbox check SCENE.yaml [--set key.path=value]...\n"
     "       sandbox compare A.yaml B.yaml [C.yaml...] -o OUT [--set key.path=value]... [--reuse]\n"
     "                       [--resamples N] [--quiet]\n"
+    "       sandbox track VIDEO_OR_FRAME_DIR --camera CALIBRATION.yaml -o OUT --fps F --plane-y Y [options]\n"
     "       sandbox make-cutter SPEC.yaml -o OUT.stl\n"
     "       sandbox version\n"
     "\n"
@@ -28,6 +30,8 @@ const char* kUsage =
     "compare  run two or more designs (the first is the baseline) into OUT/NAME and write OUT/compare.md,\n"
     "         compare.json and plots: metric deltas with bootstrap confidence intervals, capture, loads;\n"
     "         --reuse keeps designs that already have OUT/NAME/metrics.json\n"
+    "track    particle tracking in high-speed footage (MP4/AVI or PNG frames): OUT/tracks.csv (flow_tracks),\n"
+    "         metrics.json/csv as a run's, detections.csv, overlay.mp4; options in docs/tracker.md\n"
     "make-cutter  generate a part (type: cutter, cup or guide) from a spec file as a binary STL in mm\n";
 
 /// Options that run and compare share: -o/--out DIR, --set K=V (or --set=K=V), --quiet. Returns true if
@@ -84,6 +88,7 @@ int main(int argc, char** argv) {
             return rasp::checkScene(scene, sets);
         }
         if (cmd == "make-cutter") return rasp::makePartCommand(std::vector<std::string>(argv + 2, argv + argc));
+        if (cmd == "track") return rasp::trackCommand(std::vector<std::string>(argv + 2, argv + argc));
         if (cmd == "compare") {
             rasp::CompareOptions o;
             for (int a = 2; a < argc; ++a) {

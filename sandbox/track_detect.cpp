@@ -1,0 +1,194 @@
+#include "sandbox/track_detect.h"
+
+#include <algorithm>
+#include <cmath>
+#include <stdexcept>
+
+namespace rasp {
+
+void BackgroundModel::offer(const GrayFrame& f) {
+    if (offered_ == 0) {
+        width_ = f.width;
+        height_ = f.height;
+    } else if (f.width != width_ || f.height != height_) {
+        throw std::invalid_argument("background: frames of different sizes");
+    }
+    if (offered_++ % stride_ != 0) return;
+    kept_.push_back(f);
+    if (int(kept_.size()) > maxFrames_) {
+        // Keep frames 0, 2, 4, … (offsets 0, 2·stride, …): still evenly spread, stride doubles.
+        std::vector<GrayFrame> half;
+        for (size_t k = 0; k < kept_.size(); k += 2) half.push_back(std::move(kept_[k]));
+        kept_ = std::move(half);
+        stride_ *= 2;
+    }
+}
+
+std::vector<float> BackgroundModel::median() const {
+    if (kept_.empty()) throw std::logic_error("background: no frames");
+    const size_t n = size_t(width_) * height_;
+    const size_t m = kept_.size();
+    std::vector<float> out(n);
+    std::vector<uint8_t> column(m);
+    for (size_t p = 0; p < n; ++p) {
+        for (size_t k = 0; k < m; ++k) column[k] = kept_[k].pixels[p];
+        std::nth_element(column.begin(), column.begin() + m / 2, column.end());
+        float med = column[m / 2];
+        if (m % 2 == 0) {  // even count: mean of the two middle values
+            const uint8_t lower = *std::max_element(column.begin(), column.begin() + m / 2);
+            med = 0.5f * (med + lower);
+        }
+        out[p] = med;
+    }
+    return out;
+}
+
+FrameDetections detectParticles(const GrayFrame& frame, const std::vector<float>& background, const DetectOptions& o) {
+    const int W = frame.width, H = frame.height;
+    const size_t n = size_t(W) * H;
+    if (background.size() != n || frame.pixels.size() != n)
+        throw std::invalid_argument("detectParticles: frame and background sizes differ");
+    const float sign = o.darkParticles ? -1.0f : 1.0f;
+    std::vector<float> d(n);
+    // Noise from the median absolute deviation of d, on a histogram of |d| in 1/4 grey-level bins.
+    std::vector<size_t> hist(4 * 256 + 1, 0);
+    for (size_t p = 0; p < n; ++p) {
+        d[p] = sign * (float(frame.pixels[p]) - background[p]);
+        const int b = std::min(int(hist.size()) - 1, int(std::lround(std::abs(d[p]) * 4.0f)));
+        ++hist[b];
+    }
+    size_t acc = 0, b = 0;
+    for (; b < hist.size(); ++b) {
+        acc += hist[b];
+        if (2 * acc >= n) break;
+    }
+    FrameDetections out;
+    // 1.4826 · MAD estimates σ of a Gaussian (Rousseeuw & Croux 1993, JASA 88:1273).
+    out.sigma = 1.4826 * (double(b) / 4.0);
+    out.threshold = o.threshold > 0 ? o.threshold : std::max(o.minThreshold, o.sigmaFactor * out.sigma);
+    const float T = float(out.threshold), low = 0.5f * T;
+
+    std::vector<int> label(n, -1);
+    std::vector<int> stack, pixels;
+    std::vector<float> smooth;
+    int nextLabel = 0;
+    const int w = int(std::ceil(o.separation));
+    for (size_t seed = 0; seed < n; ++seed) {
+        if (label[seed] >= 0 || !(d[seed] > low)) continue;
+        const int id = nextLabel++;
+        pixels.clear();
+        stack.assign(1, int(seed));
+        label[seed] = id;
+        float peak = 0;
+        bool edge = false;
+        while (!stack.empty()) {
+            const int p = stack.back();
+            stack.pop_back();
+            pixels.push_back(p);
+            peak = std::max(peak, d[p]);
+            const int i = p % W, j = p / W;
+            edge = edge || i == 0 || j == 0 || i == W - 1 || j == H - 1;
+            for (int dj = -1; dj <= 1; ++dj)
+                for (int di = -1; di <= 1; ++di) {
+                    const int ii = i + di, jj = j + dj;
+                    if (ii < 0 || jj < 0 || ii >= W || jj >= H) continue;
+                    const int q = jj * W + ii;
+                    if (label[q] < 0 && d[q] > low) {
+                        label[q] = id;
+                        stack.push_back(q);
+                    }
+                }
+        }
+        if (!(peak > T) || int(pixels.size()) < o.minArea || (edge && o.rejectEdge)) continue;
+        std::sort(pixels.begin(), pixels.end());  // scan order: the result does not depend on the fill order
+
+        // Local maxima of the 3 × 3 box-smoothed d within the component, at least w apart.
+        std::vector<int> maxima;
+        if (w > 0) {
+            smooth.resize(pixels.size());
+            auto smoothAt = [&](int p) {
+                const int i = p % W, j = p / W;
+                float s = 0;
+                int c = 0;
+                for (int dj = -1; dj <= 1; ++dj)
+                    for (int di = -1; di <= 1; ++di) {
+                        const int ii = i + di, jj = j + dj;
+                        if (ii < 0 || jj < 0 || ii >= W || jj >= H) continue;
+                        s += d[jj * W + ii];
+                        ++c;
+                    }
+                return s / float(c);
+            };
+            for (size_t k = 0; k < pixels.size(); ++k) smooth[k] = smoothAt(pixels[k]);
+            auto sAt = [&](int q) {  // smoothed value of a component pixel (pixels is sorted)
+                const auto it = std::lower_bound(pixels.begin(), pixels.end(), q);
+                return smooth[size_t(it - pixels.begin())];
+            };
+            for (size_t k = 0; k < pixels.size(); ++k) {
+                const int p = pixels[k];
+                const float s = smooth[k];
+                if (!(s > low)) continue;
+                const int i = p % W, j = p / W;
+                bool isMax = true;
+                for (int dj = -w; dj <= w && isMax; ++dj)
+                    for (int di = -w; di <= w && isMax; ++di) {
+                        if ((di == 0 && dj == 0) || di * di + dj * dj > o.separation * o.separation) continue;
+                        const int ii = i + di, jj = j + dj;
+                        if (ii < 0 || jj < 0 || ii >= W || jj >= H) continue;
+                        const int q = jj * W + ii;
+                        if (label[q] != id) continue;
+                        const float sq = sAt(q);
+                        // Ties go to the pixel first in scan order, so a plateau gives one maximum.
+                        if (sq > s || (sq == s && q < p)) isMax = false;
+                    }
+                if (isMax) maxima.push_back(p);
+            }
+        }
+        if (maxima.size() <= 1) {
+            Detection det;
+            double su = 0, sv = 0, sw = 0;
+            for (int p : pixels) {
+                su += double(d[p]) * (p % W);
+                sv += double(d[p]) * (p / W);
+                sw += d[p];
+            }
+            det.u = su / sw;
+            det.v = sv / sw;
+            det.area = int(pixels.size());
+            det.mass = sw;
+            det.peak = peak;
+            out.particles.push_back(det);
+            continue;
+        }
+        // Voronoi split of the blob between its maxima.
+        std::vector<Detection> parts(maxima.size());
+        std::vector<double> su(maxima.size(), 0), sv(maxima.size(), 0);
+        for (int p : pixels) {
+            const int i = p % W, j = p / W;
+            size_t best = 0;
+            long long bestD = -1;
+            for (size_t m = 0; m < maxima.size(); ++m) {
+                const long long di = i - maxima[m] % W, dj = j - maxima[m] / W;
+                const long long dd = di * di + dj * dj;
+                if (bestD < 0 || dd < bestD) {
+                    bestD = dd;
+                    best = m;
+                }
+            }
+            su[best] += double(d[p]) * i;
+            sv[best] += double(d[p]) * j;
+            parts[best].mass += d[p];
+            parts[best].area += 1;
+            parts[best].peak = std::max(parts[best].peak, double(d[p]));
+        }
+        for (size_t m = 0; m < parts.size(); ++m) {
+            if (parts[m].area < o.minArea || !(parts[m].mass > 0)) continue;
+            parts[m].u = su[m] / parts[m].mass;
+            parts[m].v = sv[m] / parts[m].mass;
+            out.particles.push_back(parts[m]);
+        }
+    }
+    return out;
+}
+
+}  // namespace rasp

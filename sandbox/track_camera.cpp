@@ -83,7 +83,9 @@ std::vector<double> readMatrix(const YamlNode& n, int rows, int cols) {
     }
     if (!n.isSequence()) n.failExpected("a " + shape + " matrix");
     const std::vector<YamlNode> items = n.items();
-    if (int(items.size()) == rows * cols && (items.empty() || items[0].isScalar())) {
+    if (!items.empty() && items[0].isScalar()) {
+        if (int(items.size()) != rows * cols)
+            n.failExpected("a " + shape + " matrix (" + std::to_string(rows * cols) + " numbers, row-major)");
         for (const YamlNode& x : items) out.push_back(x.asDouble());
         return out;
     }

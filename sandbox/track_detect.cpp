@@ -70,9 +70,32 @@ FrameDetections detectParticles(const GrayFrame& frame, const std::vector<float>
 
     std::vector<int> label(n, -1);
     std::vector<int> stack, pixels;
-    std::vector<float> smooth;
     int nextLabel = 0;
     const int w = int(std::ceil(o.separation));
+    // 3 × 3 box mean of d (separable; the border uses the pixels inside the image), for the maxima.
+    std::vector<float> smooth;
+    if (w > 0) {
+        std::vector<float> rows(n);
+        smooth.resize(n);
+        for (int j = 0; j < H; ++j)
+            for (int i = 0; i < W; ++i) {
+                const size_t p = size_t(j) * W + i;
+                float s = d[p];
+                int c = 1;
+                if (i > 0) { s += d[p - 1]; ++c; }
+                if (i + 1 < W) { s += d[p + 1]; ++c; }
+                rows[p] = s / float(c);
+            }
+        for (int j = 0; j < H; ++j)
+            for (int i = 0; i < W; ++i) {
+                const size_t p = size_t(j) * W + i;
+                float s = rows[p];
+                int c = 1;
+                if (j > 0) { s += rows[p - W]; ++c; }
+                if (j + 1 < H) { s += rows[p + W]; ++c; }
+                smooth[p] = s / float(c);
+            }
+    }
     for (size_t seed = 0; seed < n; ++seed) {
         if (label[seed] >= 0 || !(d[seed] > low)) continue;
         const int id = nextLabel++;
@@ -105,31 +128,20 @@ FrameDetections detectParticles(const GrayFrame& frame, const std::vector<float>
         // Local maxima of the 3 × 3 box-smoothed d within the component, at least w apart.
         std::vector<int> maxima;
         if (w > 0) {
-            smooth.resize(pixels.size());
-            auto smoothAt = [&](int p) {
-                const int i = p % W, j = p / W;
-                float s = 0;
-                int c = 0;
-                for (int dj = -1; dj <= 1; ++dj)
-                    for (int di = -1; di <= 1; ++di) {
-                        const int ii = i + di, jj = j + dj;
-                        if (ii < 0 || jj < 0 || ii >= W || jj >= H) continue;
-                        s += d[jj * W + ii];
-                        ++c;
-                    }
-                return s / float(c);
-            };
-            for (size_t k = 0; k < pixels.size(); ++k) smooth[k] = smoothAt(pixels[k]);
-            auto sAt = [&](int q) {  // smoothed value of a component pixel (pixels is sorted)
-                const auto it = std::lower_bound(pixels.begin(), pixels.end(), q);
-                return smooth[size_t(it - pixels.begin())];
-            };
             for (size_t k = 0; k < pixels.size(); ++k) {
                 const int p = pixels[k];
-                const float s = smooth[k];
+                const float s = smooth[size_t(p)];
                 if (!(s > low)) continue;
                 const int i = p % W, j = p / W;
                 bool isMax = true;
+                // Cheap test first: a maximum within w is also one within its 8 neighbours.
+                for (int dj = -1; dj <= 1 && isMax; ++dj)
+                    for (int di = -1; di <= 1 && isMax; ++di) {
+                        const int ii = i + di, jj = j + dj;
+                        if ((di == 0 && dj == 0) || ii < 0 || jj < 0 || ii >= W || jj >= H) continue;
+                        const int q = jj * W + ii;
+                        if (label[q] == id && (smooth[size_t(q)] > s || (smooth[size_t(q)] == s && q < p))) isMax = false;
+                    }
                 for (int dj = -w; dj <= w && isMax; ++dj)
                     for (int di = -w; di <= w && isMax; ++di) {
                         if ((di == 0 && dj == 0) || di * di + dj * dj > o.separation * o.separation) continue;
@@ -137,7 +149,7 @@ FrameDetections detectParticles(const GrayFrame& frame, const std::vector<float>
                         if (ii < 0 || jj < 0 || ii >= W || jj >= H) continue;
                         const int q = jj * W + ii;
                         if (label[q] != id) continue;
-                        const float sq = sAt(q);
+                        const float sq = smooth[size_t(q)];
                         // Ties go to the pixel first in scan order, so a plateau gives one maximum.
                         if (sq > s || (sq == s && q < p)) isMax = false;
                     }
@@ -160,9 +172,20 @@ FrameDetections detectParticles(const GrayFrame& frame, const std::vector<float>
             out.particles.push_back(det);
             continue;
         }
-        // Voronoi split of the blob between its maxima.
+        // Split between the maxima: each pixel goes to its nearest maximum (a Voronoi split), and the
+        // centroid of a part uses only its pixels within a disc about the maximum that does not reach the
+        // bisector to the nearest other maximum (radius half their distance). Symmetric about the
+        // maximum, that disc does not pull the centroid towards the neighbour as the Voronoi cell's
+        // straight cut would (Crocker & Grier also take the centroid over a circular mask about the
+        // maximum).
         std::vector<Detection> parts(maxima.size());
-        std::vector<double> su(maxima.size(), 0), sv(maxima.size(), 0);
+        std::vector<double> su(maxima.size(), 0), sv(maxima.size(), 0), r2(maxima.size(), 1e300);
+        for (size_t m = 0; m < maxima.size(); ++m)
+            for (size_t m2 = 0; m2 < maxima.size(); ++m2) {
+                if (m2 == m) continue;
+                const double di = maxima[m] % W - maxima[m2] % W, dj = maxima[m] / W - maxima[m2] / W;
+                r2[m] = std::min(r2[m], 0.25 * (di * di + dj * dj));
+            }
         for (int p : pixels) {
             const int i = p % W, j = p / W;
             size_t best = 0;
@@ -175,11 +198,12 @@ FrameDetections detectParticles(const GrayFrame& frame, const std::vector<float>
                     best = m;
                 }
             }
+            parts[best].area += 1;
+            parts[best].peak = std::max(parts[best].peak, double(d[p]));
+            if (double(bestD) > r2[best]) continue;
             su[best] += double(d[p]) * i;
             sv[best] += double(d[p]) * j;
             parts[best].mass += d[p];
-            parts[best].area += 1;
-            parts[best].peak = std::max(parts[best].peak, double(d[p]));
         }
         for (size_t m = 0; m < parts.size(); ++m) {
             if (parts[m].area < o.minArea || !(parts[m].mass > 0)) continue;

@@ -5,30 +5,80 @@
 
 namespace rasp {
 
-Eigen::Vector2d TrackLinker::predict(const ImageTrack& t, int frame, bool& hasVelocity) const {
-    const TrackPoint& last = t.points.back();
-    const Eigen::Vector2d p(last.u, last.v);
-    hasVelocity = t.points.size() >= 2;
-    if (!hasVelocity) return p;
-    // Least-squares slope of the last up to four points, position against frame.
-    const size_t m = std::min<size_t>(4, t.points.size());
+namespace {
+
+/// Least-squares slope [px/frame] of points [first, first + m), position against frame (m ≥ 2).
+Eigen::Vector2d slope(const std::vector<TrackPoint>& pts, size_t first, size_t m) {
     double fm = 0;
     Eigen::Vector2d pm = Eigen::Vector2d::Zero();
-    for (size_t k = t.points.size() - m; k < t.points.size(); ++k) {
-        fm += t.points[k].frame;
-        pm += Eigen::Vector2d(t.points[k].u, t.points[k].v);
+    for (size_t k = first; k < first + m; ++k) {
+        fm += pts[k].frame;
+        pm += Eigen::Vector2d(pts[k].u, pts[k].v);
     }
     fm /= double(m);
     pm /= double(m);
     double sff = 0;
     Eigen::Vector2d sfp = Eigen::Vector2d::Zero();
-    for (size_t k = t.points.size() - m; k < t.points.size(); ++k) {
-        const double df = t.points[k].frame - fm;
+    for (size_t k = first; k < first + m; ++k) {
+        const double df = pts[k].frame - fm;
         sff += df * df;
-        sfp += df * (Eigen::Vector2d(t.points[k].u, t.points[k].v) - pm);
+        sfp += df * (Eigen::Vector2d(pts[k].u, pts[k].v) - pm);
     }
-    const Eigen::Vector2d vel = sfp / sff;  // [px/frame]
-    return p + vel * double(frame - last.frame);
+    return sfp / sff;
+}
+
+}  // namespace
+
+Eigen::Vector2d TrackLinker::predict(const ImageTrack& t, int frame, bool& hasVelocity) const {
+    const TrackPoint& last = t.points.back();
+    const Eigen::Vector2d p(last.u, last.v);
+    hasVelocity = t.points.size() >= 2;
+    if (!hasVelocity) return p;
+    const size_t m = std::min<size_t>(4, t.points.size());  // the last up to four points
+    return p + slope(t.points, t.points.size() - m, m) * double(frame - last.frame);
+}
+
+void TrackLinker::closeGaps() {
+    if (o_.bridgeGap <= 0) return;
+    const size_t n = tracks_.size();
+    std::vector<std::tuple<double, size_t, size_t>> pairs;  // (distance², earlier, later)
+    for (size_t a = 0; a < n; ++a) {
+        const std::vector<TrackPoint>& pa = tracks_[a].track.points;
+        if (pa.size() < 2) continue;
+        const size_t ma = std::min<size_t>(4, pa.size());
+        const Eigen::Vector2d va = slope(pa, pa.size() - ma, ma);
+        const Eigen::Vector2d ea(pa.back().u, pa.back().v);
+        for (size_t b = 0; b < n; ++b) {
+            const std::vector<TrackPoint>& pb = tracks_[b].track.points;
+            const int gap = pb.front().frame - pa.back().frame;
+            if (b == a || gap < 1 || gap > o_.bridgeGap || pb.size() < 2) continue;
+            const Eigen::Vector2d pred = ea + va * double(gap);
+            const double d2 = (Eigen::Vector2d(pb.front().u, pb.front().v) - pred).squaredNorm();
+            const double r = o_.gate + o_.bridgeGrowth * gap;
+            if (d2 > r * r) continue;
+            const size_t mb = std::min<size_t>(4, pb.size());
+            if ((slope(pb, 0, mb) - va).norm() > o_.gate) continue;
+            pairs.emplace_back(d2, a, b);
+        }
+    }
+    std::sort(pairs.begin(), pairs.end());
+    std::vector<long> next(n, -1), prev(n, -1);
+    for (const auto& [d2, a, b] : pairs) {
+        if (next[a] >= 0 || prev[b] >= 0) continue;
+        next[a] = long(b);
+        prev[b] = long(a);
+    }
+    // Chains in order of their first fragment's birth; fragments are ordered in time, so no cycles.
+    std::vector<Open> joined;
+    for (size_t a = 0; a < n; ++a) {
+        if (prev[a] >= 0) continue;
+        Open o;
+        o.track.id = int(joined.size());
+        for (long c = long(a); c >= 0; c = next[size_t(c)])
+            for (const TrackPoint& p : tracks_[size_t(c)].track.points) o.track.points.push_back(p);
+        joined.push_back(std::move(o));
+    }
+    tracks_ = std::move(joined);
 }
 
 void TrackLinker::add(const std::vector<Detection>& det) {
@@ -77,6 +127,7 @@ void TrackLinker::add(const std::vector<Detection>& det) {
 }
 
 std::vector<ImageTrack> TrackLinker::finish() {
+    closeGaps();
     std::vector<ImageTrack> out;
     for (Open& o : tracks_) {
         if (int(o.track.points.size()) < o_.minLength) continue;

@@ -16,6 +16,14 @@
 //      images merge into one detection for a few frames: one track takes the merged blob, the other
 //      coasts on its prediction and is continued after the crossing.
 //
+// At the end (finish), gap closing as TrackMate's second LAP step does it: a track that ended is joined
+// to one that starts later (within `bridgeGap` frames) if the later one's first point lies within
+// gate + bridgeGrowth · gap px of the earlier one's prediction and their velocities differ by less than
+// `gate` px/frame. This mends the breaks of a dense flow, where a particle hidden behind a nearer one
+// for longer than maxGap, or a merged blob that pulled its centroid outside the gate, would otherwise
+// cut one particle's path into pieces. Candidate joins are taken greedily by distance, each end and each
+// start at most once.
+//
 // Motion prediction is what makes crossings work: two particles that approach in the image are each
 // closest to their own prediction, though possibly not to their own last position (the gating distance
 // then only has to cover the prediction error, not the displacement per frame). Greedy assignment was
@@ -35,6 +43,8 @@ struct LinkOptions {
     double maxStep = 20.0;  ///< max displacement per frame of a track's second point [px/frame]
     int maxGap = 2;         ///< frames a track may go undetected and still be continued
     int minLength = 3;      ///< tracks with fewer points are dropped from the result
+    int bridgeGap = 10;     ///< gap closing: max frames between a track's end and another's start; 0 = off
+    double bridgeGrowth = 0.5;  ///< gap closing: gate growth per frame of gap [px/frame]
 };
 
 struct TrackPoint {
@@ -63,6 +73,7 @@ private:
         bool closed = false;
     };
     Eigen::Vector2d predict(const ImageTrack& t, int frame, bool& hasVelocity) const;
+    void closeGaps();
     LinkOptions o_;
     int frame_ = 0;
     std::vector<Open> tracks_;

@@ -103,12 +103,16 @@ FlowResult evaluate(const CameraDef& def, const std::vector<BallisticParticle>& 
                 if (d[j].u == p.u && d[j].v == p.v) id = idOf[size_t(p.frame)][j];
             ++votes[id];
         }
-        int distinct = 0;  // points of particles cut by the border (id −1) do not count
-        for (const auto& [id, n] : votes) distinct += id >= 0;
-        if (distinct > 1) ++r.impureTracks;
-        int best = -1, bestN = -1;
-        for (const auto& [id, n] : votes)
-            if (id >= 0 && n > bestN) { best = id; bestN = n; }
+        int best = -1, bestN = -1, points = 0;
+        for (const auto& [id, n] : votes) {
+            if (id < 0) continue;  // points of particles cut by the border (no truth) do not count
+            points += n;
+            if (n > bestN) { best = id; bestN = n; }
+        }
+        // Impure = more than 2 points of other particles: a swap of identities or a track that jumps.
+        // (Where two images merge at a crossing, the one merged detection is matched to only one of the
+        // two particles, so a correct track through it can show a point or two of the other.)
+        if (points - bestN > 2) ++r.impureTracks;
         if (best >= 0 && !trackOfParticle.count(best)) trackOfParticle[best] = int(ti);
         if (best < 0) continue;
         const WorldTrack* wt = nullptr;
@@ -151,11 +155,11 @@ double rms(const std::vector<double>& v) {
 void report(const char* name, const FlowResult& r, int frames) {
     const Summary st = summarize(r.speedTrack), sr = summarize(r.speedTruth);
     const Summary et = summarize(r.elevTrack), er = summarize(r.elevTruth);
-    std::printf("[tracker] %s: recall %.4f (resolvable %.4f), precision %.4f, px error rms %.3f p95 %.3f, mm error rms "
+    std::printf("[tracker] %s: %.1f particles in view per frame, recall %.4f (resolvable %.4f), precision %.4f, px error median %.3f rms %.3f p95 %.3f, mm error rms "
                 "%.4f, velocity error median %.4f p95 %.4f, tracks %zu (impure %d), particles tracked %d/%d, "
                 "speed p5/50/95 %.3f/%.3f/%.3f vs truth %.3f/%.3f/%.3f, elevation p5/50/95 %.2f/%.2f/%.2f vs truth "
                 "%.2f/%.2f/%.2f, %.1f frames/s\n",
-                name, r.acc.recall(), r.acc.recallResolvable(), r.acc.precision(), rms(r.acc.errPx),
+                name, double(r.acc.truthVisible) / frames, r.acc.recall(), r.acc.recallResolvable(), r.acc.precision(), percentile(r.acc.errPx, 50), rms(r.acc.errPx),
                 percentile(r.acc.errPx, 95), rms(r.acc.errMm), percentile(r.velErr, 50), percentile(r.velErr, 95),
                 r.tracks.size(), r.impureTracks, r.truthWithTrack, r.truthTracked, st.p5, st.p50, st.p95, sr.p5, sr.p50,
                 sr.p95, et.p5, et.p50, et.p95, er.p5, er.p50, er.p95, frames / r.seconds);
@@ -177,4 +181,220 @@ TEST_CASE("tracker sparse flow: 20 particles with motion blur and noise") {
     l.maxStep = 8;
     const FlowResult r = evaluate(def, ps, video, d, l, 7.0);
     report("sparse", r, frames);
+    // Isolated spheres at a contrast of ~190 grey levels over noise σ ≈ 2–8: every one is found, nothing else.
+    CHECK(r.acc.recall() >= 0.99);
+    CHECK(r.acc.precision() >= 0.99);
+    // render/README.md: the rendered sphere's centroid lies within 0.19 px of its projected centre; noise
+    // moves a weighted centroid of ~40 px by ≪ 0.1 px. 0.2 px = 0.033 mm at 0.167 mm/px.
+    CHECK(rms(r.acc.errPx) <= 0.2);
+    CHECK(rms(r.acc.errMm) <= 0.035);
+    // Velocity from 5 points 0.2 ms apart: σ_v = σ_x / sqrt(Σ(t−t̄)²) ≈ 0.1 px · 0.167 mm / 0.63 ms
+    // ≈ 0.03 m/s ≈ 1 % of 3 m/s; the fit has no gravity bias (sandbox/track_metrics.h). Allow 2 % median, 5 % p95.
+    CHECK(percentile(r.velErr, 50) <= 0.02);
+    CHECK(percentile(r.velErr, 95) <= 0.05);
+    // One track per particle, none mixing two particles (sparse: no crossings closer than 7 px matter).
+    CHECK(r.impureTracks == 0);
+    CHECK(r.truthWithTrack == r.truthTracked);
+    CHECK(r.tracks.size() == size_t(r.truthTracked));
+    // The metric distributions (the study's Figure 10 comparison): 1 % of speed, 1 deg of elevation.
+    const Summary st = summarize(r.speedTrack), sr = summarize(r.speedTruth);
+    const Summary et = summarize(r.elevTrack), er = summarize(r.elevTruth);
+    CHECK(st.p50 == doctest::Approx(sr.p50).epsilon(0.01));
+    CHECK(st.p5 == doctest::Approx(sr.p5).epsilon(0.01));
+    CHECK(st.p95 == doctest::Approx(sr.p95).epsilon(0.01));
+    CHECK(std::abs(et.p50 - er.p50) <= 1.0);
+    CHECK(std::abs(et.p5 - er.p5) <= 1.0);
+    CHECK(std::abs(et.p95 - er.p95) <= 1.0);
+}
+
+TEST_CASE("tracker dense flow: 400 particles overlapping in the image") {
+    const CameraDef def = sideCamera(640, 480, 5000, 5e-5, 3);
+    FlowSpec s;
+    s.n = quickMode() ? 200 : 400;
+    s.radius = 0.5e-3;  // 6 px at 0.083 mm/px
+    s.depth = 1.5e-3;   // ±1.5 mm about the plane: overlapping images at different depths
+    s.elevLo = 0;
+    s.elevHi = 45;
+    s.xLo = -0.045;
+    s.xHi = 0.02;
+    const auto ps = randomFlow(s, 12);
+    const int frames = quickMode() ? 12 : 30;
+    const auto video = renderFlow(def, ps, frames, SensorNoise{}, 2000);
+    DetectOptions d;
+    d.separation = 5;
+    LinkOptions l;
+    l.gate = 2.5;
+    l.maxStep = 12;
+    l.maxGap = 4;
+    const FlowResult r = evaluate(def, ps, video, d, l, 12.0);
+    report("dense", r, frames);
+    // Particles whose images overlap by more than the detector can resolve (centres < 12 px = one
+    // diameter apart) are partly hidden; recall is stated for the resolvable ones and overall.
+    CHECK(r.acc.recallResolvable() >= 0.97);
+    CHECK(r.acc.recall() >= 0.90);
+    CHECK(r.acc.precision() >= 0.98);
+    // Isolated particles as in the sparse case; a partly hidden sphere's visible part has its centroid
+    // displaced towards the uncovered side by up to a radius (6 px), which the rms carries.
+    CHECK(percentile(r.acc.errPx, 50) <= 0.2);
+    CHECK(rms(r.acc.errPx) <= 0.8);
+    CHECK(percentile(r.velErr, 50) <= 0.02);
+    // Linking through overlaps: nearly every particle has a track, few are cut in pieces or mixed.
+    CHECK(double(r.truthWithTrack) >= 0.97 * r.truthTracked);
+    CHECK(double(r.tracks.size()) <= 1.25 * r.truthTracked);
+    CHECK(double(r.impureTracks) <= 0.05 * double(r.tracks.size()));
+    // Distributions: 2 % of speed at the median, 3 % at p5/p95; 1.5 deg of elevation.
+    const Summary st = summarize(r.speedTrack), sr = summarize(r.speedTruth);
+    const Summary et = summarize(r.elevTrack), er = summarize(r.elevTruth);
+    CHECK(st.p50 == doctest::Approx(sr.p50).epsilon(0.02));
+    CHECK(st.p5 == doctest::Approx(sr.p5).epsilon(0.03));
+    CHECK(st.p95 == doctest::Approx(sr.p95).epsilon(0.03));
+    CHECK(std::abs(et.p50 - er.p50) <= 1.5);
+    CHECK(std::abs(et.p5 - er.p5) <= 1.5);
+    CHECK(std::abs(et.p95 - er.p95) <= 1.5);
+}
+
+TEST_CASE("tracker crossing particles keep their identities") {
+    // Two pairs whose paths cross in the image (at 53° and at 19°), 1 mm apart in depth so that one passes
+    // in front of the other; they enter the view from the left (appear) and some leave it (disappear).
+    const CameraDef def = sideCamera(320, 240, 5000, 5e-5, 3);
+    std::vector<BallisticParticle> ps(4);
+    // Crossing when z_a = z_b: at t = 0.02 m / (2 · 1.5 m/s) = 6.7 ms (frame 33) and 0.01 / 1.0 = 10 ms
+    // (frame 50); gravity acts on both alike.
+    ps[0] = {Vec3(-0.030, -1e-3, -0.010), Vec3(3.0, 0, 1.5), 0.6e-3};
+    ps[1] = {Vec3(-0.030, 1e-3, 0.010), Vec3(3.0, 0, -1.5), 0.6e-3};
+    ps[2] = {Vec3(-0.040, -1e-3, 0.000), Vec3(3.5, 0, 0.5), 0.6e-3};
+    ps[3] = {Vec3(-0.040, 1e-3, 0.010), Vec3(3.5, 0, -0.5), 0.6e-3};
+    const int frames = 64;
+    const auto video = renderFlow(def, ps, frames, SensorNoise{}, 3000);
+    DetectOptions d;
+    d.separation = 3;
+    LinkOptions l;
+    l.gate = 3;
+    l.maxStep = 8;
+    const FlowResult r = evaluate(def, ps, video, d, l, 7.0);
+    report("crossing", r, frames);
+    CHECK(r.impureTracks == 0);
+    CHECK(r.tracks.size() == 4);
+    CHECK(r.truthWithTrack == 4);
+    // Each track spans its particle's time in view (within the frames its image was merged with the other's).
+    std::map<int, int> visible;
+    for (int k = 0; k < frames; ++k)
+        for (const TruthPoint& t : truthAt(def, ps, k)) ++visible[t.id];
+    size_t points = 0;
+    for (const ImageTrack& t : r.tracks) points += t.points.size();
+    int visibleTotal = 0;
+    for (const auto& [id, n] : visible) visibleTotal += n;
+    CHECK(double(points) >= 0.95 * visibleTotal);
+}
+
+TEST_CASE("tracker linking: merged detections at a crossing, gaps, appearing and disappearing") {
+    // Synthetic detections, no images: A moves (+2, +1) px/frame, B (+2, −1) px/frame; they meet at
+    // frame 10, where one merged detection at their midpoint stands for both during frames 9–11.
+    LinkOptions o;
+    o.gate = 2;
+    o.maxStep = 5;
+    o.maxGap = 3;
+    TrackLinker linker(o);
+    auto at = [](double u, double v) { Detection d; d.u = u; d.v = v; d.area = 20; return d; };
+    for (int k = 0; k < 25; ++k) {
+        std::vector<Detection> det;
+        const double ua = 10 + 2 * k, va = 20 + 1 * k, ub = 10 + 2 * k, vb = 40 - 1 * k;
+        if (k >= 9 && k <= 11) det.push_back(at(0.5 * (ua + ub), 0.5 * (va + vb)));
+        else {
+            det.push_back(at(ua, va));
+            det.push_back(at(ub, vb));
+        }
+        if (k <= 6) det.push_back(at(200 - 3 * k, 100));   // C: disappears after frame 6
+        if (k >= 15) det.push_back(at(100, 150 + 2 * k));  // D: appears at frame 15, far from C
+        linker.add(det);
+    }
+    const std::vector<ImageTrack> tracks = linker.finish();
+    REQUIRE(tracks.size() == 4);
+    int crossing = 0;
+    for (const ImageTrack& t : tracks) {
+        const TrackPoint& a = t.points.front();
+        const TrackPoint& b = t.points.back();
+        if (a.u == 10 && b.frame == 24) {
+            // A or B: its end point continues the line it started on (no swap at the crossing).
+            const double slope = (b.v - a.v) / (b.frame - a.frame);
+            CHECK(std::abs(std::abs(slope) - 1.0) < 1e-9);
+            CHECK(t.points.size() >= 22);  // 25 frames minus at most the 3 merged ones
+            ++crossing;
+        }
+    }
+    CHECK(crossing == 2);
+    CHECK(tracks[2].points.size() == 7);  // C, then D (birth order), not joined across 8 frames and 100 px
+    CHECK(tracks[3].points.front().frame == 15);
+}
+
+TEST_CASE("tracker calibration: the renderer's file, a plain variant, distortion, errors") {
+    const CameraDef def = sideCamera(320, 240, 5000, 0, 1);
+    const PinholeCamera pin = PinholeCamera::fromDef(def);
+    const CalibratedCamera cam = parseCameraCalibration(pin.calibrationYaml(), "side.yaml");
+    CHECK(cam.width == 320);
+    CHECK(cam.height == 240);
+    // Read back bit-identically (17 significant digits, render/camera.h).
+    CHECK(cam.K == pin.cameraMatrix());
+    CHECK(cam.R == pin.R);
+    CHECK(cam.t == pin.t);
+    // Back-projection inverts the renderer's projection on the plane: world points on y = 0 → pixel
+    // (PinholeCamera::project) → plane point (pixelToPlane), to rounding.
+    const WorldPlane plane{Vec3::Zero(), Vec3::UnitY()};
+    for (const Vec3& x : {Vec3(0.01, 0, 0.005), Vec3(-0.02, 0, -0.015), Vec3(0.025, 0, 0.018)}) {
+        const PixelProjection p = pin.project(x);
+        const PlanePoint q = pixelToPlane(cam, plane, p.u, p.v);
+        REQUIRE(q.ok);
+        CHECK((q.x - x).norm() < 1e-12);
+    }
+    // An oblique plane through a point: same property.
+    const WorldPlane oblique{Vec3(0, 0.01, 0), Vec3(0.3, 1, 0.2).normalized()};
+    const Vec3 xo = Vec3(0.004, 0, 0.003) + Vec3(0, 0.01, 0) - Vec3(0.3, 1, 0.2).normalized() *
+                    Vec3(0.004, 0, 0.003).dot(Vec3(0.3, 1, 0.2).normalized());
+    const PixelProjection po = pin.project(xo);
+    CHECK((pixelToPlane(cam, oblique, po.u, po.v).x - xo).norm() < 1e-12);
+
+    // Plain YAML: nested rows, rvec instead of the rotation matrix, 4 distortion coefficients.
+    const std::string plain =
+        "image_width: 640\nimage_height: 480\n"
+        "camera_matrix: [[800, 0, 319.5], [0, 800, 239.5], [0, 0, 1]]\n"
+        "distortion_coefficients: [0.1, 0, 0, 0]\n"
+        "rvec: [0, 0, 0]\n"
+        "translation_vector: [0, 0, 0.5]\n";
+    const CalibratedCamera c2 = parseCameraCalibration(plain, "plain.yaml");
+    CHECK(c2.R == Mat3::Identity());
+    CHECK(c2.distortion[0] == 0.1);
+    // Brown–Conrady radial term on the x axis (OpenCV calib3d): x_d = x (1 + k1 x²). The point
+    // (0.1, 0, 0.5) has x = 0.1/(0.5 + 0.5) = 0.1 → x_d = 0.1001, u = 800 · 0.1001 + 319.5.
+    const Eigen::Vector2d uv = c2.project(Vec3(0.1, 0, 0.5));
+    CHECK(uv.x() == doctest::Approx(800 * 0.1001 + 319.5).epsilon(1e-12));
+    // Undistortion inverts it (fixed-point iteration, 20 steps), also off axis.
+    const Vec3 xw(0.12, -0.08, 0.4);
+    const Eigen::Vector2d pd = c2.project(xw);
+    const Eigen::Vector2d nrm = c2.normalised(pd.x(), pd.y());
+    CHECK(nrm.x() == doctest::Approx(0.12 / 0.9).epsilon(1e-9));
+    CHECK(nrm.y() == doctest::Approx(-0.08 / 0.9).epsilon(1e-9));
+
+    // Errors name the file, line and key.
+    auto message = [](const std::string& text) {
+        try {
+            parseCameraCalibration(text, "bad.yaml");
+        } catch (const InputError& e) {
+            return std::string(e.what());
+        }
+        return std::string("no error");
+    };
+    const std::string typo = message("image_width: 640\nimage_height: 480\ncamera_matrx: [1, 0, 0, 0, 1, 0, 0, 0, 1]\n");
+    CHECK(typo.find("bad.yaml:3") != std::string::npos);
+    CHECK(typo.find("camera_matrx") != std::string::npos);
+    const std::string shape = message("image_width: 640\nimage_height: 480\ncamera_matrix: [1, 0, 0]\n"
+                                      "rvec: [0, 0, 0]\ntranslation_vector: [0, 0, 1]\n");
+    CHECK(shape.find("bad.yaml:3") != std::string::npos);
+    CHECK(shape.find("3 x 3") != std::string::npos);
+    const std::string notRot = message("image_width: 640\nimage_height: 480\n"
+                                       "camera_matrix: [800, 0, 320, 0, 800, 240, 0, 0, 1]\n"
+                                       "rotation_matrix: [2, 0, 0, 0, 1, 0, 0, 0, 1]\ntranslation_vector: [0, 0, 1]\n");
+    CHECK(notRot.find("rotation_matrix") != std::string::npos);
+    CHECK(notRot.find("orthonormal") != std::string::npos);
+    CHECK_THROWS_AS(parsePlaneOption("--plane", "0,0,0,0,0,0"), InputError);
+    CHECK(parsePlaneOption("--plane-z", "0.01").normal == Vec3::UnitZ());
 }

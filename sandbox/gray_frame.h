@@ -14,9 +14,10 @@ struct GrayFrame {
     uint8_t at(int i, int j) const { return pixels[static_cast<size_t>(j) * width + i]; }
 };
 
-/// Reads a PNG (any colour type and bit depth) as 8-bit grey: libpng's simplified API converts colour
-/// to grey with the sRGB luminance weights (ITU-R BT.709 on linear values, re-encoded). Throws
-/// InputError naming the path if the file cannot be read or decoded.
+/// Reads a PNG (any colour type and bit depth) as 8-bit grey, the mean of its 8-bit sRGB channels
+/// (rounded): equal weights rather than luminance weights, so that a particle of any colour counts by
+/// its brightness in all channels (a grey image gives its own values). Throws InputError naming the
+/// path if the file cannot be read or decoded.
 GrayFrame readPngGray(const std::string& path);
 
 }  // namespace rasp

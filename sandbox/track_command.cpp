@@ -197,7 +197,7 @@ TrackResult runTracker(const TrackOptions& o) {
     TrackResult r;
     std::string detCsv = "frame,u,v,area,mass\n";
     char line[160];
-    double seconds = 0;
+    double seconds = 0, sigmaSum = 0, thresholdSum = 0;
     while (src.next(f)) {
         const auto t0 = std::chrono::steady_clock::now();
         const FrameDetections d = detectParticles(f, background, o.detect);
@@ -208,6 +208,8 @@ TrackResult runTracker(const TrackOptions& o) {
             detCsv += line;
         }
         r.detections += static_cast<long long>(d.particles.size());
+        sigmaSum += d.sigma;
+        thresholdSum += d.threshold;
         ++r.frames;
     }
     const std::vector<ImageTrack> tracks = linker.finish();
@@ -224,6 +226,8 @@ TrackResult runTracker(const TrackOptions& o) {
     extra["exposure_s"] = o.exposureS;
     extra["image_size"] = Json::array({src.width(), src.height()});
     extra["detections"] = int64_t(r.detections);
+    extra["noise_sigma_mean"] = r.frames ? Json(sigmaSum / r.frames) : Json(nullptr);
+    extra["threshold_mean"] = r.frames ? Json(thresholdSum / r.frames) : Json(nullptr);
     extra["tracks"] = int64_t(r.tracks);
     Json det = Json::object();
     det["threshold"] = o.detect.threshold > 0 ? Json(o.detect.threshold) : Json("auto");

@@ -9,6 +9,7 @@
 #include <filesystem>
 #include <fstream>
 #include <map>
+#include <set>
 #include <sstream>
 
 #include "sandbox/errors.h"
@@ -207,10 +208,10 @@ TEST_CASE("tracker sparse flow: 20 particles with motion blur and noise") {
     CHECK(std::abs(et.p95 - er.p95) <= 1.0);
 }
 
-TEST_CASE("tracker dense flow: 400 particles overlapping in the image") {
+TEST_CASE("tracker dense flow: 440 particles overlapping in the image") {
     const CameraDef def = sideCamera(640, 480, 5000, 5e-5, 3);
     FlowSpec s;
-    s.n = quickMode() ? 200 : 400;
+    s.n = quickMode() ? 200 : 440;
     s.radius = 0.5e-3;  // 6 px at 0.083 mm/px
     s.depth = 1.5e-3;   // ±1.5 mm about the plane: overlapping images at different depths
     s.elevLo = 0;
@@ -397,4 +398,186 @@ TEST_CASE("tracker calibration: the renderer's file, a plain variant, distortion
     CHECK(notRot.find("orthonormal") != std::string::npos);
     CHECK_THROWS_AS(parsePlaneOption("--plane", "0,0,0,0,0,0"), InputError);
     CHECK(parsePlaneOption("--plane-z", "0.01").normal == Vec3::UnitZ());
+}
+
+namespace {
+
+/// The sparse flow's frames as PNGs plus the renderer's calibration file, as `sandbox run` writes them.
+struct FootageDir {
+    CameraDef def = sideCamera(320, 240, 5000, 5e-5, 3);
+    std::vector<BallisticParticle> ps;
+    std::string dir, calibration;
+    FootageDir(const TempDir& tmp, int frames) {
+        FlowSpec s;
+        s.n = 20;
+        ps = randomFlow(s, 11);
+        std::vector<Image> rgb;
+        renderFlow(def, ps, frames, SensorNoise{}, 1000, &rgb);
+        dir = tmp / "frames";
+        std::filesystem::create_directories(dir);
+        char name[64];
+        for (size_t k = 0; k < rgb.size(); ++k) {
+            std::snprintf(name, sizeof name, "/frame_%06zu.png", k);
+            writePng(rgb[k], dir + name);
+        }
+        calibration = dir + "/calibration.yaml";
+        PinholeCamera::fromDef(def).writeCalibrationFile(calibration);
+    }
+    std::vector<std::string> args(const std::string& input, const std::string& out) const {
+        return {input, "--camera", calibration, "-o", out, "--fps", "5000", "--exposure-s", "5e-5", "--plane-y", "0",
+                "--separation", "3", "--gate", "3", "--max-step", "8", "--quiet"};
+    }
+};
+
+std::vector<std::vector<std::string>> readCsv(const std::string& path) {
+    std::ifstream in(path);
+    std::vector<std::vector<std::string>> rows;
+    std::string line;
+    while (std::getline(in, line)) {
+        std::vector<std::string> cells;
+        std::stringstream ss(line);
+        std::string c;
+        while (std::getline(ss, c, ',')) cells.push_back(c);
+        rows.push_back(cells);
+    }
+    return rows;
+}
+
+}  // namespace
+
+TEST_CASE("tracker command: PNG frames to tracks.csv, metrics.json and overlay, deterministic") {
+    TempDir tmp("tracker_cmd");
+    const int frames = quickMode() ? 15 : 30;
+    const FootageDir f(tmp, frames);
+    const std::string out = tmp / "out";
+    REQUIRE(trackCommand(f.args(f.dir, out)) == 0);
+
+    // tracks.csv: the flow_tracks format (track,t,x,y,z; SI; time increasing within a track), on the plane.
+    const auto rows = readCsv(out + "/tracks.csv");
+    REQUIRE(rows.size() > 1);
+    CHECK(rows[0] == std::vector<std::string>{"track", "t", "x", "y", "z"});
+    std::map<int, double> lastT;
+    std::set<int> ids;
+    for (size_t k = 1; k < rows.size(); ++k) {
+        REQUIRE(rows[k].size() == 5);
+        const int id = std::stoi(rows[k][0]);
+        const double t = std::stod(rows[k][1]);
+        if (lastT.count(id)) CHECK(t > lastT[id]);
+        lastT[id] = t;
+        ids.insert(id);
+        CHECK(std::abs(std::stod(rows[k][3])) < 1e-12);  // y on the plane y = 0
+        // Frame times: k / fps + exposure / 2.
+        const double frame = (t - 2.5e-5) * 5000;
+        CHECK(std::abs(frame - std::round(frame)) < 1e-6);
+    }
+    // metrics.json: a run's schema (what compare reads), the tracker's block, azimuth unobservable here.
+    const Json m = Json::parseFile(out + "/metrics.json");
+    CHECK(m["source"].asString() == "tracker");
+    CHECK(m["cuttings"]["count"].asInt() == int64_t(ids.size()));
+    // One track per particle in view for at least 3 frames (the sparse proof's result, through the command).
+    std::map<int, int> seen;
+    for (int k = 0; k < frames; ++k)
+        for (const TruthPoint& t : truthAt(f.def, f.ps, k)) ++seen[t.id];
+    size_t inView = 0;
+    for (const auto& [id, n] : seen) inView += n >= 3;
+    CHECK(ids.size() == inView);
+    CHECK(m["metrics"]["speed"]["unit"].asString() == "m/s");
+    CHECK(m["metrics"]["elevation"]["observable"].asBool());
+    CHECK_FALSE(m["metrics"]["azimuth"]["observable"].asBool());
+    CHECK(m["metrics"]["speed"]["histogram"]["counts"].size() == 30);
+    CHECK(m["tracking"]["frames"].asInt() == frames);
+    // The median speed is the truth's (the proof tests bound the error; here: the command's plumbing,
+    // frame time and pixel-to-metre mapping included): within 1 %.
+    std::vector<double> truthSpeed;
+    for (const BallisticParticle& p : f.ps) truthSpeed.push_back(p.v0.norm());
+    const auto mrows = readCsv(out + "/metrics.csv");
+    CHECK(mrows[0] == std::vector<std::string>{"id", "time", "x", "y", "z", "vx", "vy", "vz", "speed", "elevation_deg",
+                                               "azimuth_deg", "mass", "detected_by", "fate"});
+    std::vector<double> speed;
+    for (size_t k = 1; k < mrows.size(); ++k) speed.push_back(std::stod(mrows[k][8]));
+    CHECK(m["metrics"]["speed"]["percentiles"]["50"].asDouble() == doctest::Approx(percentile(speed, 50)));
+    CHECK(std::filesystem::file_size(out + "/overlay.mp4") > 1000);
+    // Same input, same bytes.
+    const std::string out2 = tmp / "out2";
+    REQUIRE(trackCommand(f.args(f.dir, out2)) == 0);
+    for (const char* file : {"tracks.csv", "metrics.json", "metrics.csv", "detections.csv"})
+        CHECK_MESSAGE(slurp(out + "/" + file) == slurp(out2 + "/" + file), file);
+}
+
+TEST_CASE("tracker command: an MP4 decoded through ffmpeg gives the tracks of its PNG frames") {
+    if (quickMode()) return;  // an ffmpeg encode and decode: not in the sanitizer build
+    TempDir tmp("tracker_mp4");
+    const FootageDir f(tmp, 30);
+    const std::string mp4 = tmp / "clip.mp4";
+    // Lossy H.264 as a camera's recording would be (yuv420p, crf 18).
+    const std::string cmd = "ffmpeg -nostdin -y -loglevel error -framerate 30 -i " + shellQuote(f.dir + "/frame_%06d.png") +
+                            " -c:v libx264 -threads 1 -crf 18 -pix_fmt yuv420p " + shellQuote(mp4);
+    REQUIRE(std::system(cmd.c_str()) == 0);
+    // H.264 ringing leaves specks of 3–4 px just above the threshold next to bright particles (the
+    // particles cover ~45 px): --min-area 10 drops them, for both inputs alike.
+    std::vector<std::string> a = f.args(f.dir, tmp / "png");
+    a.insert(a.end(), {"--min-area", "10", "--no-overlay"});
+    REQUIRE(trackCommand(a) == 0);
+    a = f.args(mp4, tmp / "mp4");
+    a.insert(a.end(), {"--min-area", "10", "--no-overlay"});
+    REQUIRE(trackCommand(a) == 0);
+    const Json p = Json::parseFile(tmp / "png/metrics.json"), v = Json::parseFile(tmp / "mp4/metrics.json");
+    CHECK(v["tracking"]["frames"].asInt() == 30);
+    CHECK(v["cuttings"]["count"].asInt() == p["cuttings"]["count"].asInt());
+    // Compression noise moves the centroids by ~0.1 px: speeds agree to 1 %, elevations to 1 deg.
+    CHECK(v["metrics"]["speed"]["percentiles"]["50"].asDouble() ==
+          doctest::Approx(p["metrics"]["speed"]["percentiles"]["50"].asDouble()).epsilon(0.01));
+    CHECK(std::abs(v["metrics"]["elevation"]["percentiles"]["50"].asDouble() -
+                   p["metrics"]["elevation"]["percentiles"]["50"].asDouble()) < 1.0);
+}
+
+TEST_CASE("tracker command: bad input is named") {
+    TempDir tmp("tracker_bad");
+    const FootageDir f(tmp, 3);
+    auto message = [](const std::vector<std::string>& args) {
+        try {
+            trackCommand(args);
+        } catch (const InputError& e) {
+            return std::string(e.what());
+        }
+        return std::string("no error");
+    };
+    std::vector<std::string> noPlane = {f.dir, "--camera", f.calibration, "-o", tmp / "o", "--fps", "5000"};
+    CHECK(message(noPlane).find("plane") != std::string::npos);
+    std::vector<std::string> noFps = {f.dir, "--camera", f.calibration, "-o", tmp / "o", "--plane-y", "0"};
+    CHECK(message(noFps).find("--fps") != std::string::npos);
+    std::vector<std::string> unknown = f.args(f.dir, tmp / "o");
+    unknown.push_back("--gat");
+    CHECK(message(unknown).find("--gat") != std::string::npos);
+    // A calibration for another image size.
+    CameraDef other = f.def;
+    other.width = 640;
+    PinholeCamera::fromDef(other).writeCalibrationFile(tmp / "other.yaml");
+    std::vector<std::string> size = f.args(f.dir, tmp / "o");
+    size[2] = tmp / "other.yaml";
+    const std::string sizeMsg = message(size);
+    CHECK(sizeMsg.find("320 x 240") != std::string::npos);
+    CHECK(sizeMsg.find("640 x 240") != std::string::npos);
+    CHECK(message(f.args(tmp / "missing", tmp / "o")).find("does not exist") != std::string::npos);
+}
+
+TEST_CASE("tracker benchmark" * doctest::skip()) {
+    // Run by hand: rasp_tests -tc='tracker benchmark' --no-skip. Detection + linking at the side camera's
+    // 960 × 720 (scenes/dual_rasp.yaml), a dense flow of 900 particles, 60 frames.
+    CameraDef def = sideCamera(960, 720, 5000, 5e-5, 1);
+    FlowSpec s;
+    s.n = 900;
+    s.radius = 0.5e-3;
+    s.depth = 1.5e-3;
+    s.xLo = -0.05;
+    s.xHi = 0.03;
+    const auto ps = randomFlow(s, 13);
+    const auto video = renderFlow(def, ps, 60, SensorNoise{}, 4000);
+    DetectOptions d;
+    d.separation = 7;
+    LinkOptions l;
+    l.gate = 3;
+    l.maxStep = 16;
+    const FlowResult r = evaluate(def, ps, video, d, l, 18.0);
+    report("benchmark 960x720", r, 60);
 }

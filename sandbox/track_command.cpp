@@ -153,7 +153,11 @@ TrackOptions parseTrackArgs(const std::vector<std::string>& args) {
         else if (s == "--max-step") o.link.maxStep = positive(s, value());
         else if (s == "--max-gap") o.link.maxGap = integer(s, value(), 0);
         else if (s == "--min-length") o.link.minLength = integer(s, value(), 2);
-        else if (s == "--fit-frames") o.fitFrames = integer(s, value(), 2);
+        else if (s == "--bridge-gap") o.link.bridgeGap = integer(s, value(), 0);
+        else if (s == "--bridge-growth") {
+            o.link.bridgeGrowth = number(s, value());
+            if (o.link.bridgeGrowth < 0) throw InputError("track: --bridge-growth: expected a rate >= 0 px/frame");
+        } else if (s == "--fit-frames") o.fitFrames = integer(s, value(), 2);
         else if (s == "--bins") o.bins = integer(s, value(), 1);
         else if (s == "--background-frames") {
             o.backgroundFrames = integer(s, value(), 1);
@@ -241,6 +245,8 @@ TrackResult runTracker(const TrackOptions& o) {
     link["max_step_px"] = o.link.maxStep;
     link["max_gap"] = int64_t(o.link.maxGap);
     link["min_length"] = int64_t(o.link.minLength);
+    link["bridge_gap"] = int64_t(o.link.bridgeGap);
+    link["bridge_growth_px_per_frame"] = o.link.bridgeGrowth;
     extra["link"] = link;
 
     writeFileAtomic(o.outDir + "/detections.csv", detCsv);

@@ -148,7 +148,18 @@ TrackOptions parseTrackArgs(const std::vector<std::string>& args) {
         else if (s == "--separation") {
             o.detect.separation = number(s, value());
             if (o.detect.separation < 0) throw InputError("track: --separation: expected a distance >= 0 px");
-        } else if (s == "--dark") o.detect.darkParticles = true;
+        } else if (s == "--dark") o.detect.polarity = DetectOptions::Polarity::Dark;
+        else if (s == "--both") o.detect.polarity = DetectOptions::Polarity::Both;
+        else if (s == "--roi") {
+            std::stringstream ss(value());
+            std::string item;
+            std::vector<int> v;
+            while (std::getline(ss, item, ',')) v.push_back(integer(s, item, 0));
+            if (v.size() != 4 || v[2] <= v[0] || v[3] <= v[1])
+                throw InputError("track: --roi: expected x0,y0,x1,y1 [px] with x0 < x1 and y0 < y1 (columns x0..x1-1, "
+                                 "rows y0..y1-1)");
+            for (int k = 0; k < 4; ++k) o.detect.roi[k] = v[size_t(k)];
+        }
         else if (s == "--gate") o.link.gate = positive(s, value());
         else if (s == "--max-step") o.link.maxStep = positive(s, value());
         else if (s == "--max-gap") o.link.maxGap = integer(s, value(), 0);
@@ -187,6 +198,9 @@ TrackResult runTracker(const TrackOptions& o) {
         throw InputError("track: the frames of '" + o.input + "' are " + std::to_string(src.width()) + " x " +
                          std::to_string(src.height()) + " px, the calibration '" + o.calibration + "' is for " +
                          std::to_string(cam.width) + " x " + std::to_string(cam.height) + " px");
+    if (o.detect.roi[0] >= src.width() || o.detect.roi[1] >= src.height())
+        throw InputError("track: --roi starts outside the " + std::to_string(src.width()) + " x " +
+                         std::to_string(src.height()) + " px frames");
     ensureDirectory(o.outDir);
 
     // Pass 1: the static background.
@@ -238,7 +252,11 @@ TrackResult runTracker(const TrackOptions& o) {
     det["sigma_factor"] = o.detect.sigmaFactor;
     det["min_area_px"] = int64_t(o.detect.minArea);
     det["separation_px"] = o.detect.separation;
-    det["dark_particles"] = o.detect.darkParticles;
+    det["polarity"] = o.detect.polarity == DetectOptions::Polarity::Bright ? "bright"
+                      : o.detect.polarity == DetectOptions::Polarity::Dark ? "dark"
+                                                                           : "both";
+    det["roi"] = Json::array({o.detect.roi[0], o.detect.roi[1], std::min(o.detect.roi[2], src.width()),
+                              std::min(o.detect.roi[3], src.height())});
     extra["detect"] = det;
     Json link = Json::object();
     link["gate_px"] = o.link.gate;

@@ -48,19 +48,28 @@ FrameDetections detectParticles(const GrayFrame& frame, const std::vector<float>
     const size_t n = size_t(W) * H;
     if (background.size() != n || frame.pixels.size() != n)
         throw std::invalid_argument("detectParticles: frame and background sizes differ");
-    const float sign = o.darkParticles ? -1.0f : 1.0f;
-    std::vector<float> d(n);
-    // Noise from the median absolute deviation of d, on a histogram of |d| in 1/4 grey-level bins.
+    const int i0 = std::max(0, o.roi[0]), j0 = std::max(0, o.roi[1]);
+    const int i1 = std::min(W, o.roi[2]), j1 = std::min(H, o.roi[3]);
+    if (i1 <= i0 || j1 <= j0) throw std::invalid_argument("detectParticles: the region of interest is empty");
+    std::vector<float> d(n, 0.0f);
+    // Noise from the median absolute deviation of I − B in the region, on a histogram of |I − B| in
+    // 1/4 grey-level bins.
     std::vector<size_t> hist(4 * 256 + 1, 0);
-    for (size_t p = 0; p < n; ++p) {
-        d[p] = sign * (float(frame.pixels[p]) - background[p]);
-        const int b = std::min(int(hist.size()) - 1, int(std::lround(std::abs(d[p]) * 4.0f)));
-        ++hist[b];
-    }
+    size_t inRoi = 0;
+    for (int j = j0; j < j1; ++j)
+        for (int i = i0; i < i1; ++i) {
+            const size_t p = size_t(j) * W + i;
+            const float diff = float(frame.pixels[p]) - background[p];
+            d[p] = o.polarity == DetectOptions::Polarity::Bright ? diff
+                   : o.polarity == DetectOptions::Polarity::Dark ? -diff
+                                                                  : std::abs(diff);
+            ++hist[size_t(std::min(int(hist.size()) - 1, int(std::lround(std::abs(diff) * 4.0f))))];
+            ++inRoi;
+        }
     size_t acc = 0, b = 0;
     for (; b < hist.size(); ++b) {
         acc += hist[b];
-        if (2 * acc >= n) break;
+        if (2 * acc >= inRoi) break;
     }
     FrameDetections out;
     // 1.4826 · MAD estimates σ of a Gaussian (Rousseeuw & Croux 1993, JASA 88:1273).
@@ -110,7 +119,7 @@ FrameDetections detectParticles(const GrayFrame& frame, const std::vector<float>
             pixels.push_back(p);
             peak = std::max(peak, d[p]);
             const int i = p % W, j = p / W;
-            edge = edge || i == 0 || j == 0 || i == W - 1 || j == H - 1;
+            edge = edge || i == i0 || j == j0 || i == i1 - 1 || j == j1 - 1;
             for (int dj = -1; dj <= 1; ++dj)
                 for (int di = -1; di <= 1; ++di) {
                     const int ii = i + di, jj = j + dj;

@@ -3,8 +3,9 @@
 // digital video microscopy for colloidal studies", J. Colloid Interface Sci. 179:298–310, the method that
 // trackpy and TrackMate's LoG/DoG detectors build on:
 //
-//   1. background subtraction: d = I − B (bright particles on a dark background; `darkParticles` flips
-//      the sign), B the per-pixel median of frames spread over the clip (BackgroundModel), so that what
+//   1. background subtraction: d = I − B for bright particles on a dark background, B − I for dark ones,
+//      |I − B| for particles that are brighter than one part of the background and darker than another
+//      (cuttings over a bright cutter and over a dark wall), B the per-pixel median of frames spread over the clip (BackgroundModel), so that what
 //      does not move (bed, cutters, walls) is not detected;
 //   2. threshold with hysteresis: a particle is a connected (8-neighbour) set of pixels with d > T/2
 //      that contains at least one pixel with d > T. T = k σ, σ the noise of d estimated per frame from
@@ -37,7 +38,12 @@ struct DetectOptions {
     double minThreshold = 4;     ///< lower bound on an automatic T [grey levels] (noise-free renders have σ ≈ 0)
     int minArea = 3;             ///< smaller components are noise [px]
     double separation = 0;       ///< w: maxima closer than this are one particle [px]; 0 = no splitting
-    bool darkParticles = false;  ///< particles darker than the background
+    enum class Polarity { Bright, Dark, Both };
+    Polarity polarity = Polarity::Bright;  ///< particles brighter than the background, darker, or either
+    /// Region of interest: only pixels with roi[0] ≤ column < roi[2] and roi[1] ≤ row < roi[3] are
+    /// searched (e.g. to leave out a rotating cutter or a time stamp, which a median background does not
+    /// remove). The border test (rejectEdge) then applies to the region's border. Default: whole image.
+    int roi[4] = {0, 0, 1 << 30, 1 << 30};
     bool rejectEdge = true;      ///< drop components touching the image border: a particle partly outside
                                  ///< the frame has a biased centroid (what is cut off is missing), which
                                  ///< would bias the velocity of every track entering or leaving the view

@@ -182,8 +182,9 @@ WorldPlane parsePlaneOption(const std::string& option, const std::string& value)
         v.push_back(x);
     }
     WorldPlane p;
-    const char axis = option.size() == 9 ? option[8] : 0;  // --plane-x / --plane-y / --plane-z
-    if (option.rfind("--plane-", 0) == 0 && (axis == 'x' || axis == 'y' || axis == 'z')) {
+    // "--plane-y 0", "--surface-z 0.038": the option's last letter names the normal's axis.
+    const char axis = option.size() >= 3 && option[option.size() - 2] == '-' ? option.back() : 0;
+    if (axis == 'x' || axis == 'y' || axis == 'z') {
         if (v.size() != 1) throw InputError(option + ": expected one coordinate [m], found '" + value + "'");
         const int a = axis - 'x';
         p.normal = Vec3::Unit(a);

@@ -65,7 +65,8 @@ CalibratedCamera readCameraCalibration(const std::string& path);
 /// Same from text (`fileName` names it in messages).
 CalibratedCamera parseCameraCalibration(const std::string& text, const std::string& fileName);
 
-/// "--plane-y 0" style planes and "--plane px,py,pz,nx,ny,nz". Throws InputError naming `option`.
+/// "--plane-y 0" style planes (an option ending in -x, -y or -z: the plane normal to that axis through
+/// that coordinate) and "--plane px,py,pz,nx,ny,nz". Throws InputError naming `option`.
 WorldPlane parsePlaneOption(const std::string& option, const std::string& value);
 
 }  // namespace rasp

@@ -140,6 +140,18 @@ TrackOptions parseTrackArgs(const std::vector<std::string>& args) {
             if (o.havePlane) throw InputError("track: give one measurement plane (--plane-x/-y/-z or --plane), not several");
             o.plane = parsePlaneOption(s, value());
             o.havePlane = true;
+        } else if (s == "--surface" || s == "--surface-x" || s == "--surface-y" || s == "--surface-z") {
+            o.surface = parsePlaneOption(s, value());
+            o.haveSurface = true;
+        } else if (s == "--surface-bounds") {
+            std::stringstream ss(value());
+            std::string item;
+            std::vector<double> v;
+            while (std::getline(ss, item, ',')) v.push_back(number(s, item));
+            if (v.size() != 6 || v[0] > v[3] || v[1] > v[4] || v[2] > v[5])
+                throw InputError("track: --surface-bounds: expected x0,y0,z0,x1,y1,z1 [m] with min <= max");
+            o.surfaceBounds = {Vec3(v[0], v[1], v[2]), Vec3(v[3], v[4], v[5])};
+            o.haveBounds = true;
         } else if (s == "--forward") o.forward = vector3(s, value());
         else if (s == "--up") o.up = vector3(s, value());
         else if (s == "--threshold") o.detect.threshold = positive(s, value());
@@ -186,6 +198,7 @@ TrackOptions parseTrackArgs(const std::vector<std::string>& args) {
     if (!(o.fps > 0)) throw InputError("track: missing --fps (the camera's frame rate [1/s])");
     if (!o.havePlane)
         throw InputError("track: missing the measurement plane: --plane-y Y (or -x, -z) or --plane px,py,pz,nx,ny,nz [m]");
+    if (o.haveBounds && !o.haveSurface) throw InputError("track: --surface-bounds needs --surface");
     if (o.exposureS > 1.0 / o.fps) throw InputError("track: --exposure-s is longer than a frame (1/fps)");
     return o;
 }
@@ -235,6 +248,9 @@ TrackResult runTracker(const TrackOptions& o) {
     const std::vector<WorldTrack> world =
         toWorld(tracks, cam, o.plane, FrameTiming{o.fps, 0.5 * o.exposureS}, o.fitFrames);
     r.tracks = world.size();
+    const std::vector<WorldTrack> counted =
+        o.haveSurface ? atSurfaceCrossing(world, o.surface, o.haveBounds ? &o.surfaceBounds : nullptr, o.fitFrames)
+                      : world;
 
     Json extra = Json::object();
     extra["input"] = o.input;
@@ -247,6 +263,17 @@ TrackResult runTracker(const TrackOptions& o) {
     extra["noise_sigma_mean"] = r.frames ? Json(sigmaSum / r.frames) : Json(nullptr);
     extra["threshold_mean"] = r.frames ? Json(thresholdSum / r.frames) : Json(nullptr);
     extra["tracks"] = int64_t(r.tracks);
+    if (o.haveSurface) {
+        Json sj = Json::object();
+        sj["point"] = Json::array({o.surface.point.x(), o.surface.point.y(), o.surface.point.z()});
+        sj["normal"] = Json::array({o.surface.normal.x(), o.surface.normal.y(), o.surface.normal.z()});
+        if (o.haveBounds) {
+            const Vec3 &lo = o.surfaceBounds.lo, &hi = o.surfaceBounds.hi;
+            sj["bounds"]["min"] = Json::array({lo.x(), lo.y(), lo.z()});
+            sj["bounds"]["max"] = Json::array({hi.x(), hi.y(), hi.z()});
+        }
+        extra["surface"] = sj;
+    }
     Json det = Json::object();
     det["threshold"] = o.detect.threshold > 0 ? Json(o.detect.threshold) : Json("auto");
     det["sigma_factor"] = o.detect.sigmaFactor;
@@ -270,8 +297,8 @@ TrackResult runTracker(const TrackOptions& o) {
     writeFileAtomic(o.outDir + "/detections.csv", detCsv);
     writeFileAtomic(o.outDir + "/tracks.csv", tracksCsv(world));
     writeFileAtomic(o.outDir + "/metrics.json",
-                    trackMetricsJson(world, frame, o.plane, "footage:" + o.input, o.fitFrames, o.bins, extra).dump(2) + "\n");
-    writeFileAtomic(o.outDir + "/metrics.csv", trackMetricsCsv(world, frame, o.plane));
+                    trackMetricsJson(counted, frame, o.plane, "footage:" + o.input, o.fitFrames, o.bins, extra).dump(2) + "\n");
+    writeFileAtomic(o.outDir + "/metrics.csv", trackMetricsCsv(counted, frame, o.plane));
     if (o.overlay) writeOverlay(src, tracks, o);
     if (!o.quiet)
         std::fprintf(stderr, "[track] %d frames, %lld detections, %zu tracks; detection + linking %.3f s (%.1f frames/s) -> %s\n",

@@ -5,8 +5,9 @@
 // tracks (sandbox/track_link.h), maps them onto the measurement plane through the calibrated camera
 // (sandbox/track_camera.h) and writes, atomically:
 //   OUT/tracks.csv     track,t,x,y,z — the flow_tracks format that `sandbox diagnose` reads
-//   OUT/metrics.json   flow metrics in the schema of a run's metrics.json (sandbox/track_metrics.h)
-//   OUT/metrics.csv    one row per track, in a run's metrics.csv columns
+//   OUT/metrics.json   flow metrics in the schema of a run's metrics.json (sandbox/track_metrics.h), over
+//                      all tracks, or with --surface over the tracks crossing it, at the crossing
+//   OUT/metrics.csv    one row per counted track, in a run's metrics.csv columns
 //   OUT/detections.csv frame,u,v,area,mass of every detection [px]
 //   OUT/overlay.mp4    the frames with the tracks drawn on them (unless --no-overlay)
 #include <string>
@@ -15,6 +16,7 @@
 #include "sandbox/track_camera.h"
 #include "sandbox/track_detect.h"
 #include "sandbox/track_link.h"
+#include "sandbox/track_metrics.h"
 
 namespace rasp {
 
@@ -28,6 +30,10 @@ struct TrackOptions {
     WorldPlane plane;             ///< the measurement plane (required)
     Vec3 forward = Vec3::UnitX(); ///< flow frame, as the scene's metrics block (default x forward, z up)
     Vec3 up = Vec3::UnitZ();
+    bool haveSurface = false;
+    WorldPlane surface;           ///< measurement surface of the metrics (as a scene's metrics.surface)
+    bool haveBounds = false;
+    Box3 surfaceBounds;           ///< crossing points outside are not counted [m]
     DetectOptions detect;
     LinkOptions link;
     int fitFrames = 5;            ///< points of a track's velocity fit (≥ 2)

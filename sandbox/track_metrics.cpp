@@ -1,5 +1,6 @@
 #include "sandbox/track_metrics.h"
 
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 
@@ -7,6 +8,60 @@
 #include "sandbox/statistics.h"
 
 namespace rasp {
+
+namespace {
+
+/// Least-squares line through points [first, first + m): slope (velocity), mean time and mean position.
+void fitLine(WorldTrack& wt, size_t first, size_t m) {
+    double tm = 0;
+    Vec3 xm = Vec3::Zero();
+    for (size_t k = first; k < first + m; ++k) {
+        tm += wt.points[k].t;
+        xm += wt.points[k].x;
+    }
+    tm /= double(m);
+    xm /= double(m);
+    double stt = 0;
+    Vec3 stx = Vec3::Zero();
+    for (size_t k = first; k < first + m; ++k) {
+        const double dt = wt.points[k].t - tm;
+        stt += dt * dt;
+        stx += dt * (wt.points[k].x - xm);
+    }
+    wt.fitTime = tm;
+    wt.fitPosition = xm;
+    wt.velocity = stx / stt;
+}
+
+}  // namespace
+
+std::vector<WorldTrack> atSurfaceCrossing(const std::vector<WorldTrack>& tracks, const WorldPlane& surface,
+                                          const Box3* bounds, int fitFrames) {
+    std::vector<WorldTrack> out;
+    const Vec3 n = surface.normal.normalized();
+    for (const WorldTrack& t : tracks) {
+        for (size_t k = 1; k < t.points.size(); ++k) {
+            const double d0 = (t.points[k - 1].x - surface.point).dot(n);
+            const double d1 = (t.points[k].x - surface.point).dot(n);
+            if (!(d0 <= 0 && d1 > 0)) continue;
+            const double f = d1 / (d1 - d0);
+            const Vec3 x = t.points[k].x - f * (t.points[k].x - t.points[k - 1].x);
+            if (bounds && !((x.array() >= bounds->lo.array()).all() && (x.array() <= bounds->hi.array()).all())) continue;
+            WorldTrack c = t;
+            const size_t m = std::min<size_t>(std::max(2, fitFrames), t.points.size());
+            // Window of m points centred on the crossing (between k − 1 and k), kept inside the track.
+            const long first = std::clamp(long(k) - long(m / 2), 0L, long(t.points.size() - m));
+            fitLine(c, size_t(first), m);
+            // fitTime stays the window's mean time, where the fitted velocity is exact (the crossing is
+            // within half a window of it; gravity changes v by ≤ g·m/(2 fps) there, 0.012 m/s for 5
+            // frames at 2000 frames/s).
+            c.fitPosition = x;
+            out.push_back(std::move(c));
+            break;
+        }
+    }
+    return out;
+}
 
 std::vector<WorldTrack> toWorld(const std::vector<ImageTrack>& tracks, const CalibratedCamera& cam,
                                 const WorldPlane& plane, const FrameTiming& timing, int fitFrames) {
@@ -20,25 +75,7 @@ std::vector<WorldTrack> toWorld(const std::vector<ImageTrack>& tracks, const Cal
             wt.points.push_back({p.frame / timing.fps + timing.timeOffset, q.x, p.u, p.v});
         }
         if (wt.points.size() < 2) continue;
-        const size_t m = std::min<size_t>(std::max(2, fitFrames), wt.points.size());
-        double tm = 0;
-        Vec3 xm = Vec3::Zero();
-        for (size_t k = 0; k < m; ++k) {
-            tm += wt.points[k].t;
-            xm += wt.points[k].x;
-        }
-        tm /= double(m);
-        xm /= double(m);
-        double stt = 0;
-        Vec3 stx = Vec3::Zero();
-        for (size_t k = 0; k < m; ++k) {
-            const double dt = wt.points[k].t - tm;
-            stt += dt * dt;
-            stx += dt * (wt.points[k].x - xm);
-        }
-        wt.fitTime = tm;
-        wt.fitPosition = xm;
-        wt.velocity = stx / stt;
+        fitLine(wt, 0, std::min<size_t>(std::max(2, fitFrames), wt.points.size()));
         out.push_back(std::move(wt));
     }
     return out;

@@ -51,6 +51,17 @@ struct FrameTiming {
 std::vector<WorldTrack> toWorld(const std::vector<ImageTrack>& tracks, const CalibratedCamera& cam,
                                 const WorldPlane& plane, const FrameTiming& timing, int fitFrames);
 
+/// The simulation's rule (sandbox/flow_metrics.h) applied to tracks: a track counts once, where it first
+/// crosses `surface` in the direction of its normal (consecutive points with signed distance ≤ 0, then
+/// > 0) at a crossing point inside `bounds` (if given; the point linearly interpolated between the two
+/// points). Its velocity is refitted over the fitFrames points centred on the crossing (shifted to stay
+/// inside the track), and fitPosition becomes the crossing point. Tracks that never cross are dropped.
+struct Box3 {
+    Vec3 lo = Vec3::Zero(), hi = Vec3::Zero();  ///< [m]
+};
+std::vector<WorldTrack> atSurfaceCrossing(const std::vector<WorldTrack>& tracks, const WorldPlane& surface,
+                                          const Box3* bounds, int fitFrames);
+
 /// Which flow angles a single camera on `plane` observes (see the top of this file).
 struct Observability {
     bool elevation = false;

@@ -206,6 +206,40 @@ TEST_CASE("tracker sparse flow: 20 particles with motion blur and noise") {
     CHECK(std::abs(et.p50 - er.p50) <= 1.0);
     CHECK(std::abs(et.p5 - er.p5) <= 1.0);
     CHECK(std::abs(et.p95 - er.p95) <= 1.0);
+
+    // The simulation's counting rule on the tracks: the first crossing of the surface x = 0 in +x
+    // (sandbox/flow_metrics.h). Truth: particle i crosses at t_c = −x0/vx (vx is constant in flight),
+    // where it is at x(t_c); a track counts it if the particle is in view in the frames on both sides.
+    const WorldPlane surface{Vec3::Zero(), Vec3::UnitX()};
+    const std::vector<WorldTrack> crossing = atSurfaceCrossing(r.world, surface, nullptr, 5);
+    int expected = 0;
+    const double half = 0.5 * def.exposureS;
+    for (size_t i = 0; i < ps.size(); ++i) {
+        const double tc = -ps[i].x0.x() / ps[i].v0.x();
+        const int k1 = int(std::ceil((tc - half) * def.fps));  // first frame after the crossing
+        bool before = false, after = false;
+        for (const TruthPoint& t : truthAt(def, ps, k1 - 1)) before = before || t.id == int(i);
+        for (const TruthPoint& t : truthAt(def, ps, k1)) after = after || t.id == int(i);
+        expected += before && after && k1 >= 1 && k1 < frames;
+    }
+    CHECK(expected >= 5);
+    CHECK(int(crossing.size()) == expected);
+    for (const WorldTrack& c : crossing) {
+        CHECK(std::abs(c.fitPosition.x()) < 1e-12);
+        // The particle it belongs to: the one whose truth passes nearest the crossing point.
+        double best = 1e9;
+        size_t who = 0;
+        for (size_t i = 0; i < ps.size(); ++i) {
+            const double tc = -ps[i].x0.x() / ps[i].v0.x();
+            const double dz = std::abs(ps[i].x(tc).z() - c.fitPosition.z());
+            if (dz < best) { best = dz; who = i; }
+        }
+        // Linear interpolation between frames 0.2 ms apart on a parabola: chord error ≤ g Δt²/8 ≈ 0.05 µm,
+        // plus the centroid error (≤ 0.2 px = 0.033 mm).
+        CHECK(best < 0.05e-3);
+        const Vec3 vt = ps[who].v(c.fitTime);
+        CHECK((c.velocity - vt).norm() / vt.norm() < 0.02);
+    }
 }
 
 TEST_CASE("tracker dense flow: 440 particles overlapping in the image") {
@@ -398,6 +432,8 @@ TEST_CASE("tracker calibration: the renderer's file, a plain variant, distortion
     CHECK(notRot.find("orthonormal") != std::string::npos);
     CHECK_THROWS_AS(parsePlaneOption("--plane", "0,0,0,0,0,0"), InputError);
     CHECK(parsePlaneOption("--plane-z", "0.01").normal == Vec3::UnitZ());
+    CHECK(parsePlaneOption("--surface-z", "0.038").point == Vec3(0, 0, 0.038));
+    CHECK_THROWS_AS(parsePlaneOption("--plane-y", "0,1"), InputError);
 }
 
 namespace {

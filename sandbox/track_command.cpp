@@ -1,6 +1,7 @@
 #include "sandbox/track_command.h"
 
 #include <chrono>
+#include <csignal>
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
@@ -83,6 +84,11 @@ bool writeOverlay(FrameSource& src, const std::vector<ImageTrack>& tracks, const
                             std::to_string(src.width()) + "x" + std::to_string(src.height()) + " -framerate " + rate +
                             " -i - -c:v libx264 -threads 1 -pix_fmt yuv420p -vf 'pad=ceil(iw/2)*2:ceil(ih/2)*2' "
                             "-movflags +faststart -fflags +bitexact -flags:v +bitexact " + shellQuote(tmp);
+    // If ffmpeg dies, writing to its pipe must fail with EPIPE rather than kill us with SIGPIPE.
+    struct SigpipeIgnored {
+        void (*previous)(int) = std::signal(SIGPIPE, SIG_IGN);
+        ~SigpipeIgnored() { std::signal(SIGPIPE, previous); }
+    } sigpipeIgnored;
     FILE* p = popen(cmd.c_str(), "w");
     if (!p) return false;
     const int tail = 20;  // frames of history drawn behind each particle

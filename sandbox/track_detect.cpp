@@ -195,17 +195,43 @@ FrameDetections detectParticles(const GrayFrame& frame, const std::vector<float>
                 const double di = maxima[m] % W - maxima[m2] % W, dj = maxima[m] / W - maxima[m2] / W;
                 r2[m] = std::min(r2[m], 0.25 * (di * di + dj * dj));
             }
+        // Nearest maximum by a ring search on a grid of the maxima (a big blob, e.g. a moving bed, can
+        // hold thousands): same result as a full scan, ties to the lowest maximum index.
+        int bi0 = W, bj0 = H, bi1 = 0, bj1 = 0;
+        for (int p : pixels) {
+            bi0 = std::min(bi0, p % W);
+            bi1 = std::max(bi1, p % W);
+            bj0 = std::min(bj0, p / W);
+            bj1 = std::max(bj1, p / W);
+        }
+        const int S = std::max(4, 2 * w);  // cell size [px]
+        const int gw = (bi1 - bi0) / S + 1, gh = (bj1 - bj0) / S + 1;
+        std::vector<std::vector<size_t>> cells(size_t(gw) * gh);
+        for (size_t m = 0; m < maxima.size(); ++m)
+            cells[size_t((maxima[m] / W - bj0) / S) * gw + size_t((maxima[m] % W - bi0) / S)].push_back(m);
         for (int p : pixels) {
             const int i = p % W, j = p / W;
+            const int ci = (i - bi0) / S, cj = (j - bj0) / S;
             size_t best = 0;
             long long bestD = -1;
-            for (size_t m = 0; m < maxima.size(); ++m) {
-                const long long di = i - maxima[m] % W, dj = j - maxima[m] / W;
-                const long long dd = di * di + dj * dj;
-                if (bestD < 0 || dd < bestD) {
-                    bestD = dd;
-                    best = m;
+            for (int r = 0; r <= std::max(gw, gh); ++r) {
+                for (int cy = cj - r; cy <= cj + r; ++cy) {
+                    if (cy < 0 || cy >= gh) continue;
+                    const bool rowEdge = cy == cj - r || cy == cj + r;
+                    for (int cx = ci - r; cx <= ci + r; cx += (rowEdge || r == 0) ? 1 : 2 * r) {
+                        if (cx < 0 || cx >= gw) continue;
+                        for (size_t m : cells[size_t(cy) * gw + size_t(cx)]) {
+                            const long long di = i - maxima[m] % W, dj = j - maxima[m] / W;
+                            const long long dd = di * di + dj * dj;
+                            if (bestD < 0 || dd < bestD || (dd == bestD && m < best)) {
+                                bestD = dd;
+                                best = m;
+                            }
+                        }
+                    }
                 }
+                // Cells of ring r + 1 are at least r · S px away.
+                if (bestD >= 0 && bestD <= (long long)(r) * S * (long long)(r) * S) break;
             }
             parts[best].area += 1;
             parts[best].peak = std::max(parts[best].peak, double(d[p]));

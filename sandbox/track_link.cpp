@@ -41,6 +41,9 @@ Eigen::Vector2d TrackLinker::predict(const ImageTrack& t, int frame, bool& hasVe
 void TrackLinker::closeGaps() {
     if (o_.bridgeGap <= 0) return;
     const size_t n = tracks_.size();
+    // Tracks by the frame they start in, so an ending track looks only at the next bridgeGap frames.
+    std::vector<std::vector<size_t>> startingAt(size_t(std::max(frame_, 1)));
+    for (size_t b = 0; b < n; ++b) startingAt[size_t(tracks_[b].track.points.front().frame)].push_back(b);
     std::vector<std::tuple<double, size_t, size_t>> pairs;  // (distance², earlier, later)
     for (size_t a = 0; a < n; ++a) {
         const std::vector<TrackPoint>& pa = tracks_[a].track.points;
@@ -48,10 +51,11 @@ void TrackLinker::closeGaps() {
         const size_t ma = std::min<size_t>(4, pa.size());
         const Eigen::Vector2d va = slope(pa, pa.size() - ma, ma);
         const Eigen::Vector2d ea(pa.back().u, pa.back().v);
-        for (size_t b = 0; b < n; ++b) {
+        for (int g = 1; g <= o_.bridgeGap && pa.back().frame + g < frame_; ++g)
+        for (size_t b : startingAt[size_t(pa.back().frame + g)]) {
             const std::vector<TrackPoint>& pb = tracks_[b].track.points;
-            const int gap = pb.front().frame - pa.back().frame;
-            if (b == a || gap < 1 || gap > o_.bridgeGap || pb.size() < 2) continue;
+            const int gap = g;
+            if (pb.size() < 2) continue;
             const Eigen::Vector2d pred = ea + va * double(gap);
             const double d2 = (Eigen::Vector2d(pb.front().u, pb.front().v) - pred).squaredNorm();
             const double r = o_.gate + o_.bridgeGrowth * gap;
@@ -91,6 +95,16 @@ void TrackLinker::add(const std::vector<Detection>& det) {
     }
     open_ = std::move(stillOpen);
 
+    // Detections bucketed in square cells of the gate's size, sorted by cell: a query visits only the
+    // cells its radius reaches (the pairs found, and so the links, are the same as with a full scan).
+    const double cell = std::max(1.0, o_.gate);
+    auto cellOf = [&](double x) { return static_cast<long long>(std::floor(x / cell)); };
+    auto key = [](long long cx, long long cy) { return cy * 4294967296LL + cx; };  // row-major, |cx| < 2^31
+    std::vector<std::pair<long long, size_t>> grid;
+    grid.reserve(det.size());
+    for (size_t j = 0; j < det.size(); ++j) grid.emplace_back(key(cellOf(det[j].u), cellOf(det[j].v)), j);
+    std::sort(grid.begin(), grid.end());
+
     std::vector<char> taken(det.size(), 0);
     std::vector<char> matched(open_.size(), 0);
     for (int phase = 0; phase < 2; ++phase) {
@@ -102,10 +116,16 @@ void TrackLinker::add(const std::vector<Detection>& det) {
             const Eigen::Vector2d p = predict(t, k, hasVelocity);
             if (hasVelocity != (phase == 0)) continue;
             const double r = hasVelocity ? o_.gate : o_.maxStep * double(k - t.points.back().frame);
-            for (size_t j = 0; j < det.size(); ++j) {
-                if (taken[j]) continue;
-                const double d2 = (Eigen::Vector2d(det[j].u, det[j].v) - p).squaredNorm();
-                if (d2 <= r * r) pairs.emplace_back(d2, s, j);
+            const long long x0 = cellOf(p.x() - r), x1 = cellOf(p.x() + r);
+            const long long y0 = cellOf(p.y() - r), y1 = cellOf(p.y() + r);
+            for (long long cy = y0; cy <= y1; ++cy) {
+                auto it = std::lower_bound(grid.begin(), grid.end(), std::make_pair(key(x0, cy), size_t(0)));
+                for (; it != grid.end() && it->first <= key(x1, cy); ++it) {
+                    const size_t j = it->second;
+                    if (taken[j]) continue;
+                    const double d2 = (Eigen::Vector2d(det[j].u, det[j].v) - p).squaredNorm();
+                    if (d2 <= r * r) pairs.emplace_back(d2, s, j);
+                }
             }
         }
         std::sort(pairs.begin(), pairs.end());

@@ -5,6 +5,7 @@
 #include <doctest/doctest.h>
 
 #include <chrono>
+#include <ctime>
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
@@ -37,6 +38,7 @@ struct FlowResult {
     int truthTracked = 0;           ///< particles visible ≥ minLength frames …
     int truthWithTrack = 0;         ///< … that have a track
     double seconds = 0;             ///< detection + linking wall time
+    double cpuSeconds = 0;          ///< … and process CPU time (less sensitive to a shared machine's load)
 };
 
 /// Runs background, detection and linking on `frames` and compares with the truth of `ps`.
@@ -54,8 +56,10 @@ FlowResult evaluate(const CameraDef& def, const std::vector<BallisticParticle>& 
     std::map<int, int> visibleFrames;
     for (size_t k = 0; k < frames.size(); ++k) {
         const auto t0 = std::chrono::steady_clock::now();
+        const std::clock_t c0 = std::clock();
         const FrameDetections d = detectParticles(frames[k], background, dopt);
         linker.add(d.particles);
+        r.cpuSeconds += double(std::clock() - c0) / CLOCKS_PER_SEC;
         r.seconds += std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
         const std::vector<TruthPoint> truth = truthAt(def, ps, int(k));
         // A detection belongs to a particle if it lies within the particle's image radius.
@@ -159,11 +163,11 @@ void report(const char* name, const FlowResult& r, int frames) {
     std::printf("[tracker] %s: %.1f particles in view per frame, recall %.4f (resolvable %.4f), precision %.4f, px error median %.3f rms %.3f p95 %.3f, mm error rms "
                 "%.4f, velocity error median %.4f p95 %.4f, tracks %zu (impure %d), particles tracked %d/%d, "
                 "speed p5/50/95 %.3f/%.3f/%.3f vs truth %.3f/%.3f/%.3f, elevation p5/50/95 %.2f/%.2f/%.2f vs truth "
-                "%.2f/%.2f/%.2f, %.1f frames/s\n",
+                "%.2f/%.2f/%.2f, %.1f frames/s (%.1f per CPU second)\n",
                 name, double(r.acc.truthVisible) / frames, r.acc.recall(), r.acc.recallResolvable(), r.acc.precision(), percentile(r.acc.errPx, 50), rms(r.acc.errPx),
                 percentile(r.acc.errPx, 95), rms(r.acc.errMm), percentile(r.velErr, 50), percentile(r.velErr, 95),
                 r.tracks.size(), r.impureTracks, r.truthWithTrack, r.truthTracked, st.p5, st.p50, st.p95, sr.p5, sr.p50,
-                sr.p95, et.p5, et.p50, et.p95, er.p5, er.p50, er.p95, frames / r.seconds);
+                sr.p95, et.p5, et.p50, et.p95, er.p5, er.p50, er.p95, frames / r.seconds, frames / r.cpuSeconds);
 }
 
 }  // namespace

@@ -22,7 +22,8 @@ constexpr double kRestSpeed = 0.02;
 
 Json vec(const Vec3& v) { return Json::array({v.x(), v.y(), v.z()}); }
 
-/// Histogram, summary, percentiles and user ranges of one metric, as metrics.json stores them.
+}  // namespace
+
 Json metricJson(const std::vector<double>& values, const Summary& s, const Histogram& h,
                 const std::vector<std::pair<double, double>>& ranges, const char* unit) {
     Json j = Json::object();
@@ -55,8 +56,6 @@ Json metricJson(const std::vector<double>& values, const Summary& s, const Histo
     }
     return j;
 }
-
-}  // namespace
 
 FlowMetrics::FlowMetrics(const World& w, const MetricsDef& def) : def_(def) {
     def_.surfaceNormal.normalize();

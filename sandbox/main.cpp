@@ -12,6 +12,7 @@
 #include "sandbox/errors.h"
 #include "sandbox/run_command.h"
 #include "sandbox/sweep_command.h"
+#include "sandbox/track_command.h"
 
 namespace {
 const char* kUsage =
@@ -23,6 +24,7 @@ const char* kUsage =
     "                      [--no-video] [--quiet]\n"
     "       sandbox sweep SWEEP.yaml -o OUT [-j N] [--set key.path=value]... [--max-cases N] [--no-plots]\n"
     "                     [--list] [--quiet]        (also under mpirun: cases shared among the ranks)\n"
+    "       sandbox track VIDEO_OR_FRAME_DIR --camera CALIBRATION.yaml -o OUT --fps F --plane-y Y [options]\n"
     "       sandbox make-cutter SPEC.yaml -o OUT.stl\n"
     "       sandbox version\n"
     "\n"
@@ -41,6 +43,8 @@ const char* kUsage =
     "         once; finished cases are skipped, so a re-run resumes), then writes OUT/sensitivity.md, .json,\n"
     "         cases.csv and plots; --max-cases N stops after N new cases (exit 3; run again to continue);\n"
     "         --list prints the cases (name and --set options) without running them\n"
+    "track    particle tracking in high-speed footage (MP4/AVI or PNG frames): OUT/tracks.csv (flow_tracks),\n"
+    "         metrics.json/csv as a run's, detections.csv, overlay.mp4; options in docs/tracker.md\n"
     "make-cutter  generate a part (type: cutter, cup or guide) from a spec file as a binary STL in mm\n";
 
 /// Options that run and compare share: -o/--out DIR, --set K=V (or --set=K=V), --quiet. Returns true if
@@ -96,6 +100,7 @@ int main(int argc, char** argv) {
             if (scene.empty()) return usage("check needs a scene file");
             return rasp::checkScene(scene, sets);
         }
+        if (cmd == "track") return rasp::trackCommand(std::vector<std::string>(argv + 2, argv + argc));
         if (cmd == "make-cutter") return rasp::makePartCommand(std::vector<std::string>(argv + 2, argv + argc));
         if (cmd == "compare") {
             rasp::CompareOptions o;

@@ -621,3 +621,54 @@ TEST_CASE("tracker benchmark" * doctest::skip()) {
     const FlowResult r = evaluate(def, ps, video, d, l, 18.0);
     report("benchmark 960x720", r, 60);
 }
+
+TEST_CASE("tracker detection: polarity, region of interest and border") {
+    // A flat background of 100 with a bright disc (160) centred on a pixel centre and a dark one (40)
+    // centred on a pixel corner: both pixel sets are symmetric about their centres, so the weighted
+    // centroid of a uniform disc is exactly its centre.
+    GrayFrame f;
+    f.width = 100;
+    f.height = 60;
+    f.pixels.assign(size_t(f.width) * f.height, 100);
+    auto disc = [&](double cu, double cv, double r, uint8_t value) {
+        for (int j = 0; j < f.height; ++j)
+            for (int i = 0; i < f.width; ++i)
+                if ((i - cu) * (i - cu) + (j - cv) * (j - cv) <= r * r) f.pixels[size_t(j) * f.width + i] = value;
+    };
+    disc(20, 30, 5, 160);
+    disc(60.5, 30.5, 5, 40);
+    disc(99, 10, 4, 160);  // cut by the right border
+    const std::vector<float> background(f.pixels.size(), 100.0f);
+    DetectOptions o;
+    o.threshold = 20;
+    const FrameDetections bright = detectParticles(f, background, o);
+    REQUIRE(bright.particles.size() == 1);  // the dark disc is not bright; the border disc is dropped
+    CHECK(bright.particles[0].u == doctest::Approx(20.0).epsilon(1e-12));
+    CHECK(bright.particles[0].v == doctest::Approx(30.0).epsilon(1e-12));
+    o.polarity = DetectOptions::Polarity::Dark;
+    const FrameDetections dark = detectParticles(f, background, o);
+    REQUIRE(dark.particles.size() == 1);
+    CHECK(dark.particles[0].u == doctest::Approx(60.5).epsilon(1e-12));
+    CHECK(dark.particles[0].v == doctest::Approx(30.5).epsilon(1e-12));
+    o.polarity = DetectOptions::Polarity::Both;
+    CHECK(detectParticles(f, background, o).particles.size() == 2);
+    o.rejectEdge = false;
+    CHECK(detectParticles(f, background, o).particles.size() == 3);
+    // A region of interest that holds only the dark disc; its border cuts the bright one.
+    o.rejectEdge = true;
+    o.roi[0] = 22;
+    o.roi[1] = 0;
+    o.roi[2] = 80;
+    o.roi[3] = 60;
+    const FrameDetections roi = detectParticles(f, background, o);
+    REQUIRE(roi.particles.size() == 1);
+    CHECK(roi.particles[0].u == doctest::Approx(60.5).epsilon(1e-12));
+    // The background median ignores what passes: a disc in 2 of 5 frames leaves the median at 100.
+    BackgroundModel bg(5);
+    GrayFrame empty = f;
+    empty.pixels.assign(empty.pixels.size(), 100);
+    for (int k = 0; k < 5; ++k) bg.offer(k < 2 ? f : empty);
+    const std::vector<float> med = bg.median();
+    CHECK(*std::min_element(med.begin(), med.end()) == 100.0f);
+    CHECK(*std::max_element(med.begin(), med.end()) == 100.0f);
+}

@@ -33,6 +33,7 @@
 #include <chrono>
 #include <cmath>
 #include <csignal>
+#include <exception>
 #include <cstdio>
 #include <cstring>
 #include <filesystem>
@@ -76,7 +77,8 @@ struct MpiSession {
     }
     ~MpiSession() {
         int fin = 0;
-        if (active && (MPI_Finalized(&fin), !fin)) MPI_Finalize();
+        if (!active || (MPI_Finalized(&fin), fin)) return;
+        MPI_Finalize();
     }
 };
 
@@ -238,9 +240,9 @@ pid_t spawnCase(const std::string& exe, const std::vector<std::string>& args, co
 
 }  // namespace
 
-int sweepCommand(const SweepOptions& opt) {
+namespace {
+int runSweep(const SweepOptions& opt, const MpiSession& mpi) {
     const auto wall0 = std::chrono::steady_clock::now();
-    MpiSession mpi;
     const bool root = mpi.rank == 0;
     const bool talk = !opt.quiet && root;
     const SweepDef def = loadSweep(opt.sweepPath, opt.overrides);
@@ -895,6 +897,23 @@ int sweepCommand(const SweepOptions& opt) {
         std::fprintf(stderr, "\n[sweep] report: %s/sensitivity.md\n", opt.outDir.c_str());
     }
     return 0;
+}
+}  // namespace
+
+int sweepCommand(const SweepOptions& opt) {
+    MpiSession mpi;
+    try {
+        return runSweep(opt, mpi);
+    } catch (const std::exception& e) {
+        // An error on one rank (a bad sweep file, an unreadable case) must not leave the other ranks
+        // waiting in the gather forever: print it here and abort the whole job.
+        if (mpi.active && mpi.size > 1) {
+            std::fprintf(stderr, "error (rank %d): %s\n", mpi.rank, e.what());
+            std::fflush(stderr);
+            MPI_Abort(MPI_COMM_WORLD, 2);
+        }
+        throw;
+    }
 }
 
 }  // namespace rasp

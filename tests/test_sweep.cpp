@@ -2,8 +2,9 @@
 // 2 random fills, 14 cases of a 40-particle bounce scene that runs in a fraction of a second):
 //  - the analysis files do not depend on how the cases were run: -j 1, -j 2 and `mpirun -np 2` write
 //    byte-identical cases.csv and sensitivity.json (the DEM is deterministic for a given input and seed);
-//  - a sweep stopped after some cases and run again does not rerun the finished cases and ends with the
-//    same sensitivity.json as the uninterrupted sweep;
+//  - a sweep stopped after some cases (--max-cases) and then killed with SIGTERM while cases run, then run
+//    again, does not rerun the finished cases, continues the interrupted ones from their restart files and
+//    ends with the same sensitivity.json as the uninterrupted sweep;
 //  - a case that fails at run time is reported and left out, the others are analysed;
 //  - sweep-file errors name the file, line and key.
 // The physics check: the bounce speed grows with the particle-tool restitution (the rebound normal speed
@@ -11,6 +12,10 @@
 // repeat, and the restitution ranks first on it.
 #include <doctest/doctest.h>
 
+#include <sys/wait.h>
+#include <unistd.h>
+
+#include <csignal>
 #include <cstdlib>
 #include <filesystem>
 #include <map>
@@ -117,27 +122,86 @@ TEST_CASE("tiny sweep: the same tables with -j 1, -j 2 and mpirun -np 2, and res
     CHECK(log["ran_now"].asInt() == 14);
 }
 
-TEST_CASE("a sweep stopped after 5 cases resumes without rerunning them and ends with the same table") {
-    if (rasp::test::quickMode()) return;  // 3 sweeps of the tiny scene: Release only
+TEST_CASE("a sweep stopped by --max-cases and then killed resumes without rerunning finished cases, same table") {
+    if (rasp::test::quickMode()) return;  // two sweeps of the tiny scene and a kill: Release only
+    // Cases of 0.1 s simulated time (about a second each) with restart files every 10 ms, so that the
+    // SIGTERM below finds cases running: they save a restart and resume from it (sandbox run --resume).
+    const std::vector<std::string> longer = {"time.duration=0.1", "metrics.window.stop=0.1",
+                                             "output.restart_interval=0.01"};
     rasp::test::TempDir tmp("sweep_resume");
     const std::string full = tmp / "full", cut = tmp / "cut";
-    REQUIRE(sweep(kTiny, full, 2) == 0);
-    CHECK(sweep(kTiny, cut, 2, 5) == 3);  // stopped: 5 cases run, the analysis not written
+    auto run = [&](const std::string& out, int maxCases) {
+        rasp::SweepOptions o;
+        o.sweepPath = kTiny;
+        o.outDir = out;
+        o.overrides = longer;
+        o.jobs = 2;
+        o.maxCases = maxCases;
+        o.sandboxExe = RASP_SANDBOX_EXE;
+        o.plots = false;
+        o.quiet = true;
+        return rasp::sweepCommand(o);
+    };
+    auto finishedSummaries = [&]() {
+        std::map<std::string, std::string> m;  // summary.json holds the run's wall time: a rerun rewrites it
+        for (const auto& e : fs::directory_iterator(cut + "/cases")) {
+            const std::string s = e.path().string() + "/summary.json";
+            if (fs::exists(s) && slurp(s).find("\"status\": \"complete\"") != std::string::npos) m[s] = slurp(s);
+        }
+        return m;
+    };
+    REQUIRE(run(full, 0) == 0);
+
+    // 1. Stopped by --max-cases: 4 cases run, no analysis.
+    CHECK(run(cut, 4) == 3);
     CHECK_FALSE(fs::exists(cut + "/sensitivity.json"));
-    std::map<std::string, std::string> before;
-    int finished = 0;
+    const auto first = finishedSummaries();
+    CHECK(first.size() == 4);
+    CHECK(rasp::Json::parseFile(cut + "/sweep_log.json")["not_run"].asInt() == 10);
+
+    // 2. The same command as a process, killed with SIGTERM once 3 more cases have finished.
+    // argv is built before fork(): the test process may have OpenMP threads, so the child only execs.
+    std::vector<std::string> args = {RASP_SANDBOX_EXE, "sweep", kTiny, "-o", cut, "-j", "2", "--no-plots", "--quiet"};
+    for (const auto& s : longer) { args.push_back("--set"); args.push_back(s); }
+    std::vector<char*> argv;
+    for (auto& a : args) argv.push_back(a.data());
+    argv.push_back(nullptr);
+    const pid_t pid = ::fork();
+    REQUIRE(pid >= 0);
+    if (pid == 0) {
+        ::execv(argv[0], argv.data());
+        ::_exit(127);
+    }
+    for (int k = 0; k < 600 && finishedSummaries().size() < 7; ++k) ::usleep(50000);
+    ::kill(pid, SIGTERM);
+    int status = 0;
+    ::waitpid(pid, &status, 0);
+    REQUIRE(WIFEXITED(status));
+    const int killedExit = WEXITSTATUS(status);
+    const auto beforeResume = finishedSummaries();
+    CHECK(beforeResume.size() >= 7);
+    if (killedExit == 0) {
+        MESSAGE("the sweep finished before the SIGTERM: the interrupted path was not exercised");
+    } else {
+        CHECK(killedExit == 130);
+    }
+    int interrupted = 0;
     for (const auto& e : fs::directory_iterator(cut + "/cases")) {
         const std::string s = e.path().string() + "/summary.json";
-        if (fs::exists(s)) {
-            before[s] = slurp(s);  // holds the run's wall time: a rerun would rewrite it
-            ++finished;
-        }
+        if (fs::exists(s) && slurp(s).find("\"status\": \"interrupted\"") != std::string::npos) ++interrupted;
     }
-    CHECK(finished == 5);
-    CHECK(rasp::Json::parseFile(cut + "/sweep_log.json")["not_run"].asInt() == 9);
-    REQUIRE(sweep(kTiny, cut, 2) == 0);
-    CHECK(rasp::Json::parseFile(cut + "/sweep_log.json")["ran_now"].asInt() == 9);
-    for (const auto& [path, text] : before) CHECK_MESSAGE(slurp(path) == text, path << " was rerun");
+
+    // 3. Resume: nothing finished is rerun, interrupted cases continue from their restart files, and the
+    // table is byte-identical to the uninterrupted sweep's.
+    REQUIRE(run(cut, 0) == 0);
+    const rasp::Json log = rasp::Json::parseFile(cut + "/sweep_log.json");
+    CHECK(log["ran_now"].asInt() == int64_t(14 - beforeResume.size()));
+    for (const auto& [path, text] : beforeResume) CHECK_MESSAGE(slurp(path) == text, path << " was rerun");
+    for (const auto& [path, text] : first) CHECK_MESSAGE(slurp(path) == text, path << " was rerun");
+    int resumed = 0;
+    for (const auto& e : fs::directory_iterator(cut + "/cases"))
+        resumed += slurp(e.path().string() + "/summary.json").find("resumed_from_step") != std::string::npos;
+    CHECK(resumed == interrupted);
     CHECK(slurp(full + "/sensitivity.json") == slurp(cut + "/sensitivity.json"));
     CHECK(slurp(full + "/cases.csv") == slurp(cut + "/cases.csv"));
 }

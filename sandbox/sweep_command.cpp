@@ -20,7 +20,7 @@
 // The analysis files (cases.csv, sensitivity.json, sensitivity.md) depend only on the sweep definition
 // and the case results, never on -j, the rank count, wall times or the output path, so an interrupted and
 // resumed sweep, a -j1 and a -j2 sweep, and an mpirun sweep write byte-identical files. Timing goes to
-// sweep_log.json.
+// sweep_log.json. The design points and the analysis itself are in sandbox/sweep_report.cpp.
 #include "sandbox/sweep_command.h"
 
 #include <fcntl.h>
@@ -47,8 +47,8 @@
 #include "sandbox/json_writer.h"
 #include "sandbox/run_command.h"
 #include "sandbox/scene.h"
-#include "sandbox/sensitivity.h"
 #include "sandbox/sweep_file.h"
+#include "sandbox/sweep_report.h"
 
 extern char** environ;
 
@@ -56,7 +56,6 @@ namespace rasp {
 
 namespace {
 namespace fs = std::filesystem;
-namespace sa = sensitivity;
 constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
 
 std::atomic<int> gSweepSignal{0};
@@ -80,11 +79,6 @@ struct MpiSession {
         if (!active || (MPI_Finalized(&fin), fin)) return;
         MPI_Finalize();
     }
-};
-
-/// One design point: a value per parameter. OAT points also say which parameter they move.
-struct Point {
-    std::vector<double> values;
 };
 
 struct Case {
@@ -113,52 +107,6 @@ std::string caseName(int index, int point, int repeat) {
 std::string valueText(const SweepParameter& p, double v) {
     if (p.integer && v == std::round(v) && std::abs(v) < 9e15) return std::to_string(static_cast<long long>(v));
     return Json(v).dump(0);
-}
-
-std::string fmt(double v, const char* f = "%.3g") {
-    if (!std::isfinite(v)) return "n/a";
-    char b[64];
-    std::snprintf(b, sizeof b, f, v);
-    return b;
-}
-
-Json numberOrNull(double v) { return std::isfinite(v) ? Json(v) : Json(nullptr); }
-
-Json matrixJson(const std::vector<std::vector<double>>& m) {
-    Json a = Json::array();
-    for (const auto& row : m) {
-        Json r = Json::array();
-        for (double v : row) r.push_back(numberOrNull(v));
-        a.push_back(r);
-    }
-    return a;
-}
-
-/// Mean and sample standard deviation over repeats of matrices [param][metric]; NaN entries skipped.
-struct MatrixStats {
-    std::vector<std::vector<double>> mean, std;
-};
-MatrixStats overRepeats(const std::vector<std::vector<std::vector<double>>>& perRepeat) {
-    MatrixStats s;
-    const size_t P = perRepeat.front().size(), M = perRepeat.front().front().size();
-    s.mean.assign(P, std::vector<double>(M, kNaN));
-    s.std = s.mean;
-    for (size_t i = 0; i < P; ++i)
-        for (size_t m = 0; m < M; ++m) {
-            double sum = 0;
-            int n = 0;
-            for (const auto& r : perRepeat)
-                if (std::isfinite(r[i][m])) { sum += r[i][m]; ++n; }
-            if (n == 0) continue;
-            const double mu = sum / n;
-            s.mean[i][m] = mu;
-            if (n < 2) continue;
-            double q = 0;
-            for (const auto& r : perRepeat)
-                if (std::isfinite(r[i][m])) q += (r[i][m] - mu) * (r[i][m] - mu);
-            s.std[i][m] = std::sqrt(q / (n - 1));
-        }
-    return s;
 }
 
 /// The number at dotted `path` of a metrics.json; NaN for null (a statistic of no cuttings).
@@ -249,40 +197,7 @@ int runSweep(const SweepOptions& opt, const MpiSession& mpi) {
     const size_t P = def.parameters.size(), M = def.metrics.size();
     const int R = def.repeats();
 
-    // ---- design points --------------------------------------------------------------------------------
-    std::vector<Point> points;
-    std::vector<std::vector<int>> oatPoint(P);  // [param][level] → point index
-    sa::MorrisDesign morris;
-    sa::SobolDesign sobol;
-    if (def.method == SweepMethod::Oat) {
-        Point base;
-        for (const auto& p : def.parameters) base.values.push_back(p.base);
-        points.push_back(base);
-        for (size_t i = 0; i < P; ++i)
-            for (double l : def.parameters[i].levels) {
-                if (l == def.parameters[i].base) { oatPoint[i].push_back(0); continue; }  // the base run itself
-                Point q = base;
-                q.values[i] = l;
-                oatPoint[i].push_back(int(points.size()));
-                points.push_back(q);
-            }
-    } else {
-        const std::vector<std::vector<double>>* unit = nullptr;
-        if (def.method == SweepMethod::Morris) {
-            morris = sa::morrisDesign(int(P), def.morrisLevels, def.morrisTrajectories, def.morrisCandidates,
-                                      def.designSeed);
-            unit = &morris.points;
-        } else {
-            sobol = sa::sobolDesign(int(P), def.sobolSamples, def.designSeed);
-            unit = &sobol.points;
-        }
-        for (const auto& u : *unit) {
-            Point q;
-            for (size_t i = 0; i < P; ++i) q.values.push_back(def.parameters[i].atUnit(u[i]));
-            points.push_back(q);
-        }
-    }
-
+    const SweepDesign design = makeSweepDesign(def);
     // ---- validation: the extreme values of every parameter must give a valid scene --------------------
     if (root) {
         loadScene(def.baseScene, def.sets);
@@ -346,7 +261,7 @@ int runSweep(const SweepOptions& opt, const MpiSession& mpi) {
         }
     }
     std::vector<Case> cases;
-    for (size_t j = 0; j < points.size(); ++j)
+    for (size_t j = 0; j < design.values.size(); ++j)
         for (int r = 0; r < R; ++r) {
             Case c;
             c.index = int(cases.size());
@@ -356,7 +271,7 @@ int runSweep(const SweepOptions& opt, const MpiSession& mpi) {
             c.dir = opt.outDir + "/cases/" + c.name;
             c.overrides = def.sets;
             for (size_t i = 0; i < P; ++i)
-                c.overrides.push_back(def.parameters[i].key + "=" + valueText(def.parameters[i], points[j].values[i]));
+                c.overrides.push_back(def.parameters[i].key + "=" + valueText(def.parameters[i], design.values[j][i]));
             if (!repeatSets[size_t(r)].empty()) c.overrides.push_back(repeatSets[size_t(r)]);
             cases.push_back(c);
         }
@@ -371,7 +286,7 @@ int runSweep(const SweepOptions& opt, const MpiSession& mpi) {
     }
     if (talk)
         std::fprintf(stderr, "[sweep] %s: %s, %zu parameters, %zu design points x %d repeats = %zu cases, %d ranks x -j %d\n",
-                     def.file.c_str(), methodName(def.method), P, points.size(), R, cases.size(), mpi.size, opt.jobs);
+                     def.file.c_str(), methodName(def.method), P, design.values.size(), R, cases.size(), mpi.size, opt.jobs);
 
     // ---- run this rank's cases ---------------------------------------------------------------------------
     std::string exe = opt.sandboxExe;
@@ -572,319 +487,19 @@ int runSweep(const SweepOptions& opt, const MpiSession& mpi) {
         return exitCode == 130 ? 130 : 3;
     }
 
-    // ---- cases.csv ------------------------------------------------------------------------------------------
-    {
-        std::ostringstream csv;
-        csv << "case,point,repeat,status";
-        for (const auto& p : def.parameters) csv << "," << p.name;
-        for (const auto& m : def.metrics) csv << "," << m.name;
-        csv << "\n";
-        for (size_t k = 0; k < cases.size(); ++k) {
-            const Case& c = cases[k];
-            csv << c.name << "," << c.point << "," << c.repeat << ","
-                << (results[k].state == 0 ? "ok" : "failed");
-            for (double v : points[size_t(c.point)].values) csv << "," << Json(v).dump(0);
-            for (size_t m = 0; m < M; ++m) csv << "," << (results[k].state == 0 ? Json(results[k].values[m]).dump(0) : "");
-            csv << "\n";
-        }
-        writeFileAtomic(opt.outDir + "/cases.csv", csv.str());
+    std::vector<SweepCaseOutcome> outcomes;
+    for (size_t k = 0; k < cases.size(); ++k) {
+        SweepCaseOutcome o;
+        o.name = cases[k].name;
+        o.point = cases[k].point;
+        o.repeat = cases[k].repeat;
+        o.ok = results[k].state == 0;
+        o.exitCode = results[k].exitCode;
+        o.message = results[k].message;
+        o.values = results[k].values;
+        outcomes.push_back(o);
     }
-
-    // y[point][repeat][metric]; NaN for failed cases.
-    std::vector<std::vector<std::vector<double>>> y(points.size(),
-                                                    std::vector<std::vector<double>>(size_t(R), std::vector<double>(M, kNaN)));
-    for (size_t k = 0; k < cases.size(); ++k)
-        if (results[k].state == 0) y[size_t(cases[k].point)][size_t(cases[k].repeat)] = results[k].values;
-
-    // ---- analysis -------------------------------------------------------------------------------------------
-    Json rep = Json::object();
-    rep["sweep"] = def.file;
-    rep["method"] = methodName(def.method);
-    rep["base_scene"] = def.baseScene;
-    rep["set"] = Json::array();
-    for (const auto& s : def.sets) rep["set"].push_back(s);
-    rep["parameters"] = Json::array();
-    for (const auto& p : def.parameters) {
-        Json pj = Json::object();
-        pj["name"] = p.name;
-        pj["key"] = p.key;
-        if (def.method == SweepMethod::Oat) {
-            pj["base"] = p.base;
-            pj["levels"] = Json::array();
-            for (double l : p.levels) pj["levels"].push_back(l);
-        } else {
-            pj["range"] = Json::array({p.lo, p.hi});
-            pj["scale"] = p.logScale ? "log" : "linear";
-        }
-        rep["parameters"].push_back(pj);
-    }
-    rep["metrics"] = Json::array();
-    for (const auto& m : def.metrics) {
-        Json mj = Json::object();
-        mj["name"] = m.name;
-        mj["path"] = m.path;
-        rep["metrics"].push_back(mj);
-    }
-    rep["repeats"] = int64_t(R);
-    rep["seeds"] = Json::array();
-    for (auto s : def.seeds) rep["seeds"].push_back(s);
-    rep["design_points"] = int64_t(points.size());
-    rep["cases"] = int64_t(cases.size());
-    Json failedJ = Json::array();
-    for (size_t k = 0; k < cases.size(); ++k)
-        if (results[k].state != 0) {
-            Json f = Json::object();
-            f["case"] = cases[k].name;
-            f["exit_code"] = int64_t(results[k].exitCode);
-            f["message"] = results[k].message;
-            failedJ.push_back(f);
-        }
-    rep["failed_cases"] = failedJ;
-
-    // Index matrices [repeat][param][metric]: the one the ranking and the heat map use ("index"), and the
-    // raw ones by name.
-    std::vector<std::vector<std::vector<double>>> index(static_cast<size_t>(R));
-    std::string indexName, indexMeaning;
-    std::ostringstream md;
-    md << "# Sensitivity analysis: " << def.file << "\n\n";
-    md << "Method **" << methodName(def.method) << "**, " << P << " parameters, " << M << " metrics, " << points.size()
-       << " design points x " << R << (R == 1 ? " repeat" : " repeats (random beds)") << " = " << cases.size()
-       << " cases, " << failedJ.size() << " failed. Base scene `" << def.baseScene << "`.\n\n";
-
-    auto metricValuesOfRepeat = [&](int r, size_t m) {
-        std::vector<double> v;
-        for (size_t j = 0; j < points.size(); ++j) v.push_back(y[j][size_t(r)][m]);
-        return v;
-    };
-
-    if (def.method == SweepMethod::Oat) {
-        indexName = "normalised relative range";
-        indexMeaning = "R = (max - min of the metric over the base and the parameter's levels) / |metric at base|, "
-                       "divided by the largest mean R of the matrix";
-        std::vector<std::vector<std::vector<double>>> rr(static_cast<size_t>(R));
-        for (int r = 0; r < R; ++r) {
-            rr[size_t(r)].assign(P, std::vector<double>(M, kNaN));
-            for (size_t i = 0; i < P; ++i)
-                for (size_t m = 0; m < M; ++m) {
-                    std::vector<double> atLevels;
-                    for (int j : oatPoint[i]) atLevels.push_back(y[size_t(j)][size_t(r)][m]);
-                    rr[size_t(r)][i][m] = sa::oatRelativeRange(y[0][size_t(r)][m], atLevels);
-                }
-        }
-        const MatrixStats s = overRepeats(rr);
-        double top = 0;
-        for (const auto& row : s.mean)
-            for (double v : row)
-                if (std::isfinite(v)) top = std::max(top, v);
-        for (int r = 0; r < R; ++r) {
-            index[size_t(r)] = rr[size_t(r)];
-            for (auto& row : index[size_t(r)])
-                for (double& v : row) v = top > 0 ? v / top : v;
-        }
-        Json o = Json::object();
-        o["relative_range_mean"] = matrixJson(s.mean);
-        o["relative_range_std"] = matrixJson(s.std);
-        o["normaliser"] = top;
-        // Repeat-to-repeat scatter of the base run: the noise floor an effect must exceed.
-        Json noise = Json::array();
-        for (size_t m = 0; m < M; ++m) {
-            std::vector<double> b;
-            for (int r = 0; r < R; ++r)
-                if (std::isfinite(y[0][size_t(r)][m])) b.push_back(y[0][size_t(r)][m]);
-            double mu = 0, q = 0;
-            for (double v : b) mu += v;
-            mu /= std::max<size_t>(b.size(), 1);
-            for (double v : b) q += (v - mu) * (v - mu);
-            noise.push_back(b.size() >= 2 && mu != 0 ? Json(std::sqrt(q / double(b.size() - 1)) / std::abs(mu)) : Json(nullptr));
-        }
-        o["base_relative_std_over_repeats"] = noise;
-        rep["oat"] = o;
-    } else if (def.method == SweepMethod::Morris) {
-        indexName = "normalised mu*";
-        indexMeaning = "mu* / |mean of the metric over the design| (the mean absolute change of the metric over "
-                       "the whole parameter range, relative), divided by the largest mean of the matrix";
-        std::vector<std::vector<std::vector<double>>> mu(static_cast<size_t>(R)), muStar(static_cast<size_t>(R)), sigma(static_cast<size_t>(R)), rel(static_cast<size_t>(R));
-        for (int r = 0; r < R; ++r) {
-            for (auto* mat : {&mu, &muStar, &sigma, &rel}) (*mat)[size_t(r)].assign(P, std::vector<double>(M, kNaN));
-            for (size_t m = 0; m < M; ++m) {
-                const std::vector<double> v = metricValuesOfRepeat(r, m);
-                const sa::MorrisIndices mi = sa::morrisIndices(morris, v);
-                double mean = 0;
-                int n = 0;
-                for (double x : v)
-                    if (std::isfinite(x)) { mean += x; ++n; }
-                mean = n ? mean / n : kNaN;
-                for (size_t i = 0; i < P; ++i) {
-                    mu[size_t(r)][i][m] = mi.mu[i];
-                    muStar[size_t(r)][i][m] = mi.muStar[i];
-                    sigma[size_t(r)][i][m] = mi.sigma[i];
-                    rel[size_t(r)][i][m] = (std::isfinite(mean) && mean != 0) ? mi.muStar[i] / std::abs(mean) : kNaN;
-                }
-            }
-        }
-        const MatrixStats sRel = overRepeats(rel);
-        double top = 0;
-        for (const auto& row : sRel.mean)
-            for (double v : row)
-                if (std::isfinite(v)) top = std::max(top, v);
-        for (int r = 0; r < R; ++r) {
-            index[size_t(r)] = rel[size_t(r)];
-            for (auto& row : index[size_t(r)])
-                for (double& v : row) v = top > 0 ? v / top : v;
-        }
-        Json o = Json::object();
-        o["trajectories"] = int64_t(def.morrisTrajectories);
-        o["levels"] = int64_t(def.morrisLevels);
-        o["delta"] = morris.delta;
-        o["units"] = "metric units per full parameter range (elementary effects in unit coordinates)";
-        const MatrixStats a = overRepeats(mu), b = overRepeats(muStar), c = overRepeats(sigma);
-        o["mu_mean"] = matrixJson(a.mean);
-        o["mu_std"] = matrixJson(a.std);
-        o["mu_star_mean"] = matrixJson(b.mean);
-        o["mu_star_std"] = matrixJson(b.std);
-        o["sigma_mean"] = matrixJson(c.mean);
-        o["sigma_std"] = matrixJson(c.std);
-        o["mu_star_relative_mean"] = matrixJson(sRel.mean);
-        o["normaliser"] = top;
-        rep["morris"] = o;
-    } else {
-        indexName = "total-effect index S_T";
-        indexMeaning = "Jansen total-effect Sobol index (share of the metric's variance the parameter takes part in)";
-        std::vector<std::vector<std::vector<double>>> first(static_cast<size_t>(R)), total(static_cast<size_t>(R));
-        for (int r = 0; r < R; ++r) {
-            first[size_t(r)].assign(P, std::vector<double>(M, kNaN));
-            total[size_t(r)] = first[size_t(r)];
-            for (size_t m = 0; m < M; ++m) {
-                const sa::SobolIndices si = sa::sobolIndices(sobol, metricValuesOfRepeat(r, m));
-                for (size_t i = 0; i < P; ++i) {
-                    first[size_t(r)][i][m] = si.first[i];
-                    total[size_t(r)][i][m] = si.total[i];
-                }
-            }
-            index[size_t(r)] = total[size_t(r)];
-        }
-        const MatrixStats a = overRepeats(first), b = overRepeats(total);
-        Json o = Json::object();
-        o["samples"] = int64_t(def.sobolSamples);
-        o["first_mean"] = matrixJson(a.mean);
-        o["first_std"] = matrixJson(a.std);
-        o["total_mean"] = matrixJson(b.mean);
-        o["total_std"] = matrixJson(b.std);
-        rep["sobol"] = o;
-    }
-    const MatrixStats idx = overRepeats(index);
-    rep["index"]["name"] = indexName;
-    rep["index"]["meaning"] = indexMeaning;
-    rep["index"]["mean"] = matrixJson(idx.mean);
-    rep["index"]["std_over_repeats"] = matrixJson(idx.std);
-
-    // Ranking: the mean index over the metrics, per repeat, then mean and std over repeats.
-    std::vector<std::pair<double, size_t>> order;
-    Json ranking = Json::array();
-    std::vector<double> score(P, kNaN), scoreStd(P, kNaN);
-    for (size_t i = 0; i < P; ++i) {
-        std::vector<double> perRepeat;
-        for (int r = 0; r < R; ++r) {
-            double s = 0;
-            int n = 0;
-            for (size_t m = 0; m < M; ++m)
-                if (std::isfinite(index[size_t(r)][i][m])) { s += index[size_t(r)][i][m]; ++n; }
-            if (n) perRepeat.push_back(s / n);
-        }
-        if (perRepeat.empty()) continue;
-        double mu = 0;
-        for (double v : perRepeat) mu += v;
-        mu /= double(perRepeat.size());
-        score[i] = mu;
-        if (perRepeat.size() >= 2) {
-            double q = 0;
-            for (double v : perRepeat) q += (v - mu) * (v - mu);
-            scoreStd[i] = std::sqrt(q / double(perRepeat.size() - 1));
-        }
-    }
-    for (size_t i = 0; i < P; ++i) order.push_back({std::isfinite(score[i]) ? score[i] : -1.0, i});
-    std::stable_sort(order.begin(), order.end(), [](const auto& a, const auto& b) { return a.first > b.first; });
-    for (const auto& [s, i] : order) {
-        Json e = Json::object();
-        e["parameter"] = def.parameters[i].name;
-        e["score"] = numberOrNull(score[i]);
-        e["score_std_over_repeats"] = numberOrNull(scoreStd[i]);
-        ranking.push_back(e);
-    }
-    rep["ranking"] = ranking;
-
-    // ---- sensitivity.md -------------------------------------------------------------------------------------
-    md << "## " << indexName << " (parameters x metrics)\n\n" << indexMeaning << "."
-       << (R > 1 ? " Entries are the mean over repeats +- the standard deviation over repeats." : "") << "\n\n";
-    md << "| parameter |";
-    for (const auto& m : def.metrics) md << " " << m.name << " |";
-    md << "\n|---|";
-    for (size_t m = 0; m < M; ++m) md << "---|";
-    md << "\n";
-    for (size_t i = 0; i < P; ++i) {
-        md << "| " << def.parameters[i].name << " |";
-        for (size_t m = 0; m < M; ++m) {
-            md << " " << fmt(idx.mean[i][m], "%.2f");
-            if (R > 1) md << " +- " << fmt(idx.std[i][m], "%.2f");
-            md << " |";
-        }
-        md << "\n";
-    }
-    md << "\n## Ranking (mean index over the metrics)\n\n| rank | parameter | score |" << (R > 1 ? " std over repeats |" : "")
-       << "\n|---|---|---|" << (R > 1 ? "---|" : "") << "\n";
-    for (size_t k = 0; k < order.size(); ++k) {
-        const size_t i = order[k].second;
-        md << "| " << k + 1 << " | " << def.parameters[i].name << " | " << fmt(score[i], "%.2f") << " |";
-        if (R > 1) md << " " << fmt(scoreStd[i], "%.2f") << " |";
-        md << "\n";
-    }
-    if (def.method == SweepMethod::Oat) {
-        md << "\n## Metric at the base point and levels\n\n| metric | base value (repeat 0) | base scatter over repeats (relative std) |\n|---|---|---|\n";
-        for (size_t m = 0; m < M; ++m)
-            md << "| " << def.metrics[m].name << " (`" << def.metrics[m].path << "`) | " << fmt(y[0][0][m], "%.4g") << " | "
-               << (rep["oat"]["base_relative_std_over_repeats"][m].isNull()
-                       ? std::string("n/a")
-                       : fmt(rep["oat"]["base_relative_std_over_repeats"][m].asDouble(), "%.3f"))
-               << " |\n";
-        md << "\nRelative ranges R before normalisation (normaliser " << fmt(rep["oat"]["normaliser"].asDouble(), "%.4g")
-           << "): see `sensitivity.json` (oat.relative_range_mean).\n";
-    } else if (def.method == SweepMethod::Morris) {
-        md << "\n## Morris mu* and sigma (metric units per full parameter range)\n\n| parameter | metric | mu | mu* | sigma |\n|---|---|---|---|---|\n";
-        const Json& o = rep["morris"];
-        for (size_t i = 0; i < P; ++i)
-            for (size_t m = 0; m < M; ++m) {
-                auto cell = [&](const char* k) {
-                    const Json& v = o[k][i][m];
-                    return v.isNull() ? std::string("n/a") : fmt(v.asDouble(), "%.4g");
-                };
-                md << "| " << def.parameters[i].name << " | " << def.metrics[m].name << " | " << cell("mu_mean") << " | "
-                   << cell("mu_star_mean") << " | " << cell("sigma_mean") << " |\n";
-            }
-    } else {
-        md << "\n## First-order Sobol indices S_i\n\n| parameter |";
-        for (const auto& m : def.metrics) md << " " << m.name << " |";
-        md << "\n|---|";
-        for (size_t m = 0; m < M; ++m) md << "---|";
-        md << "\n";
-        for (size_t i = 0; i < P; ++i) {
-            md << "| " << def.parameters[i].name << " |";
-            for (size_t m = 0; m < M; ++m) {
-                const Json& v = rep["sobol"]["first_mean"][i][m];
-                md << " " << (v.isNull() ? std::string("n/a") : fmt(v.asDouble(), "%.2f")) << " |";
-            }
-            md << "\n";
-        }
-    }
-    if (failedJ.size() > 0) {
-        md << "\n## Failed cases (left out of the indices)\n\n| case | exit code | last log line |\n|---|---|---|\n";
-        for (const auto& f : failedJ.asArray())
-            md << "| " << f["case"].asString() << " | " << f["exit_code"].asInt() << " | " << f["message"].asString() << " |\n";
-    }
-    md << "\nPlots: `sensitivity_heatmap.png`" << (def.method == SweepMethod::Morris ? ", `sensitivity_morris.png`" : "")
-       << ". Case values: `cases.csv`. Method and normalisation: docs/sensitivity.md.\n";
-
-    writeFileAtomic(opt.outDir + "/sensitivity.json", rep.dump(2) + "\n");
-    writeFileAtomic(opt.outDir + "/sensitivity.md", md.str());
+    const auto order = writeSweepReport(def, design, outcomes, opt.outDir);
     if (opt.plots) {
         if (const std::string bad = runPlotScript("plot_sensitivity.py", {opt.outDir}, opt.quiet); !bad.empty())
             std::fprintf(stderr, "[sweep] warning: plotting failed; sensitivity.md and .json are complete. Run: %s\n",
@@ -893,7 +508,7 @@ int runSweep(const SweepOptions& opt, const MpiSession& mpi) {
     if (talk) {
         std::fprintf(stderr, "[sweep] %zu cases (%d run now, %d failed) in %.1f s; ranking:", cases.size(), ranNow, failed,
                      sweepWall);
-        for (const auto& [s, i] : order) std::fprintf(stderr, " %s %.2f", def.parameters[i].name.c_str(), score[i]);
+        for (const auto& [name, score] : order) std::fprintf(stderr, " %s %.2f", name.c_str(), score);
         std::fprintf(stderr, "\n[sweep] report: %s/sensitivity.md\n", opt.outDir.c_str());
     }
     return 0;

@@ -200,6 +200,21 @@ echo "== plot_metrics.py on a metrics.json without optional parts (must skip, no
 "$PY" "$HERE/plot_metrics.py" "$TMP/minimal" || err "plot_metrics.py on minimal metrics.json exited $?"
 check_png "$TMP/minimal/speed_hist.png"
 
+echo "== plot_sensitivity.py on a Morris sensitivity.json with a failed (null) entry"
+mkdir -p "$TMP/sens"
+cat > "$TMP/sens/sensitivity.json" <<'JSON'
+{"method": "morris", "repeats": 2,
+ "parameters": [{"name": "pt_restitution"}, {"name": "pt_friction"}, {"name": "pp_friction"}],
+ "metrics": [{"name": "velocity"}, {"name": "elevation_dispersion"}],
+ "index": {"name": "normalised mu*", "mean": [[1.0, 0.6], [0.4, null], [0.05, 0.1]],
+           "std_over_repeats": [[0.1, 0.05], [0.02, null], [0.01, 0.02]]},
+ "morris": {"trajectories": 5, "mu_star_mean": [[0.4, 7.9], [0.08, null], [0.01, 1.5]],
+            "sigma_mean": [[0.05, 4.0], [0.1, null], [0.015, 1.3]]}}
+JSON
+"$PY" "$HERE/plot_sensitivity.py" "$TMP/sens" || err "plot_sensitivity.py exited $?"
+check_png "$TMP/sens/sensitivity_heatmap.png"
+check_png "$TMP/sens/sensitivity_morris.png"
+
 echo "== error exits"
 if "$PY" "$HERE/plot_metrics.py" "$TMP/empty" 2>"$TMP/err1.txt"; then
     err "plot_metrics.py exited 0 without metrics.json"

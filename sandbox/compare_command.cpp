@@ -33,9 +33,26 @@ namespace fs = std::filesystem;
 
 struct Design {
     std::string label, dir;
+    bool results = false;  ///< given as a results folder (a run's or `sandbox track`'s): not run here
     std::vector<double> speed, elevation, azimuth, mass, inCup;
+    bool fatesKnown = true;  ///< false for footage (fate "unknown"): no capture from it
     Json metrics;
 };
+
+/// Finite values only: footage cannot observe every angle (NaN in metrics.csv), and such a metric is
+/// then compared over the cuttings that have it, or reported n/a.
+std::vector<double> finite(const std::vector<double>& v) {
+    std::vector<double> out;
+    for (double x : v)
+        if (std::isfinite(x)) out.push_back(x);
+    return out;
+}
+
+/// metrics.json member `key` of `j`, or a null Json if absent (tracker results have no loads or capture).
+const Json& member(const Json& j, const char* key) {
+    static const Json kNull;
+    return j.isObject() && j.contains(key) ? j[key] : kNull;
+}
 
 /// metrics.csv of a run: the columns the comparison needs.
 void readCuttings(Design& d) {
@@ -73,7 +90,9 @@ void readCuttings(Design& d) {
         d.azimuth.push_back(std::stod(cells[ca]));
         d.mass.push_back(std::stod(cells[cm]));
         d.inCup.push_back(cells[cf] == "cup" ? 1.0 : 0.0);
+        if (cells[cf] == "unknown") d.fatesKnown = false;
     }
+    if (!d.fatesKnown) d.inCup.clear();
 }
 
 std::string fmt(double v, int prec = 4) {
@@ -98,19 +117,30 @@ int compareCommand(const CompareOptions& opt) {
     ensureDirectory(opt.outDir);
     std::vector<Design> designs;
     for (const std::string& scenePath : opt.scenes) {
-        const Scene scene = loadScene(scenePath, opt.overrides);  // validates before any run starts
-        if (!scene.metrics.enabled)
-            throw InputError(scenePath + ": compare needs a 'metrics' block (the flow metrics it compares)");
         Design d;
-        d.label = scene.name;
+        if (fs::is_directory(scenePath)) {
+            // A results folder: a finished run, or `sandbox track` footage (same metrics schema).
+            if (!fs::is_regular_file(scenePath + "/metrics.json") || !fs::is_regular_file(scenePath + "/metrics.csv"))
+                throw InputError("'" + scenePath + "' is a folder without metrics.json and metrics.csv: compare takes "
+                                 "scene files, or the output folders of runs with a metrics block or of sandbox track");
+            d.results = true;
+            d.dir = scenePath;
+            d.label = fs::path(scenePath).lexically_normal().filename().string();
+            if (d.label.empty() || d.label == ".") d.label = fs::path(scenePath).lexically_normal().parent_path().filename().string();
+        } else {
+            const Scene scene = loadScene(scenePath, opt.overrides);  // validates before any run starts
+            if (!scene.metrics.enabled)
+                throw InputError(scenePath + ": compare needs a 'metrics' block (the flow metrics it compares)");
+            d.label = scene.name;
+        }
         for (const Design& other : designs)
             if (other.label == d.label) d.label += "_" + std::to_string(designs.size() + 1);
-        d.dir = opt.outDir + "/" + d.label;
+        if (!d.results) d.dir = opt.outDir + "/" + d.label;
         designs.push_back(d);
     }
     for (size_t k = 0; k < designs.size(); ++k) {
         Design& d = designs[k];
-        const bool done = opt.reuse && fs::exists(d.dir + "/metrics.json");
+        const bool done = d.results || (opt.reuse && fs::exists(d.dir + "/metrics.json"));
         if (!done) {
             if (!opt.quiet)
                 std::fprintf(stderr, "[compare] design %zu/%zu: %s -> %s\n", k + 1, designs.size(),
@@ -129,10 +159,16 @@ int compareCommand(const CompareOptions& opt) {
         }
         readCuttings(d);
         d.metrics = Json::parseFile(d.dir + "/metrics.json");
+        d.speed = finite(d.speed);
+        d.elevation = finite(d.elevation);
+        d.azimuth = finite(d.azimuth);
     }
 
     // Azimuths unwrapped about the baseline's circular mean.
-    const double centre = summarizeAzimuth(designs[0].azimuth).unwrapCentre;
+    std::vector<double> allAzimuths;
+    for (const Design& d : designs)
+        if (allAzimuths.empty()) allAzimuths = d.azimuth;  // the first design that observed azimuths
+    const double centre = allAzimuths.empty() ? 0.0 : summarizeAzimuth(allAzimuths).unwrapCentre;
     for (Design& d : designs) d.azimuth = unwrapAboutDeg(d.azimuth, centre);
 
     const int B = opt.resamples;
@@ -151,8 +187,11 @@ int compareCommand(const CompareOptions& opt) {
           "excludes zero. Azimuths are unwrapped about the baseline's circular mean (" << fmt(centre) << " deg).\n\n";
     md << "| design | run directory | cuttings | cuttings mass [mg] |\n|---|---|---|---|\n";
     for (const Design& d : designs)
-        md << "| " << d.label << " | `" << d.dir << "` | " << d.speed.size() << " | " << fmt(1e6 * d.metrics["cuttings"]["mass"].asDouble())
-           << " |\n";
+    {
+        const Json& mass = member(member(d.metrics, "cuttings"), "mass");
+        md << "| " << d.label << " | `" << d.dir << "` | " << d.speed.size() << " | "
+           << (mass.isNumber() ? fmt(1e6 * mass.asDouble()) : "n/a") << " |\n";
+    }
     md << "\n";
 
     struct MetricRef {
@@ -199,7 +238,8 @@ int compareCommand(const CompareOptions& opt) {
                 dMean = (excludesZero(ciMean) ? "**" + fmt(dm) + "**" : fmt(dm)) + " " + fmtCi(ciMean);
                 dMedian = (excludesZero(ciMedian) ? "**" + fmt(dmed) + "**" : fmt(dmed)) + " " + fmtCi(ciMedian);
             } else if (k > 0) {
-                dMean = dMedian = "n/a (no cuttings)";
+                dMean = dMedian = designs[k].speed.empty() || designs[0].speed.empty() ? "n/a (no cuttings)"
+                                                                                         : "n/a (not observed)";
             }
             report["designs"][k][m.key] = mj;
             md << "| " << designs[k].label << " | " << s.n << " | " << fmt(s.mean) << " | " << fmt(s.p50) << " | "
@@ -212,7 +252,12 @@ int compareCommand(const CompareOptions& opt) {
           "|---|---|---|---|---|---|\n";
     for (size_t k = 0; k < designs.size(); ++k) {
         const Design& d = designs[k];
-        const Json& cap = d.metrics["capture"];
+        const Json& cap = member(d.metrics, "capture");
+        if (!cap.isObject() || !d.fatesKnown) {  // footage: where the cuttings went is not observed
+            report["designs"][k]["capture"] = Json(nullptr);
+            md << "| " << d.label << " | n/a | n/a (not observed) | n/a | n/a | — |\n";
+            continue;
+        }
         Json cj = Json::object();
         std::string byCount = "n/a", delta = "—";
         if (!d.inCup.empty() && !cap["count_fraction"].isNull()) {
@@ -220,7 +265,7 @@ int compareCommand(const CompareOptions& opt) {
             cj["count_fraction"] = sampleMean(d.inCup);
             cj["count_fraction_ci"] = ciJson(ci);
             byCount = fmt(100 * sampleMean(d.inCup), 3) + " % [" + fmt(100 * ci.lo, 3) + ", " + fmt(100 * ci.hi, 3) + "]";
-            if (k > 0 && !designs[0].inCup.empty()) {
+            if (k > 0 && !designs[0].inCup.empty() && designs[0].fatesKnown) {
                 const Interval cd = bootstrapDifferenceCI(designs[0].inCup, d.inCup, sampleMean, B, conf, seed + 300 + k);
                 const double dd = sampleMean(d.inCup) - sampleMean(designs[0].inCup);
                 cj["delta_count_fraction"] = dd;
@@ -238,7 +283,8 @@ int compareCommand(const CompareOptions& opt) {
     md << "\n## Loads (mean over the measurement window)\n\n"
           "| design | tool | axis torque [mN·m] | drive power [W] | mean force [N] | peak force [N] |\n|---|---|---|---|---|---|\n";
     for (size_t k = 0; k < designs.size(); ++k) {
-        const Json& loads = designs[k].metrics["loads"];
+        const Json& loads = member(designs[k].metrics, "loads");
+        if (!member(loads, "tools").isObject()) continue;  // footage has no loads
         Json lj = Json::object();
         for (const auto& [tool, tj] : loads["tools"].asObject()) {
             if (!tj.contains("axis_torque_mean")) continue;
@@ -253,11 +299,14 @@ int compareCommand(const CompareOptions& opt) {
         lj["arm_mean_force"] = loads["arm_mean_force"];
         report["designs"][k]["loads"] = lj;
     }
+    const Json& armTools = member(member(designs[0].metrics, "loads"), "arm_tools");
     md << "\nArm: mean force of the tools " ;
-    for (const auto& t : designs[0].metrics["loads"]["arm_tools"].asArray()) md << "`" << t.asString() << "` ";
+    if (armTools.isArray())
+        for (const auto& t : armTools.asArray()) md << "`" << t.asString() << "` ";
     md << "on the lander arm [N]:\n\n| design | Fx | Fy | Fz |\n|---|---|---|---|\n";
     for (const Design& d : designs) {
-        const Json& a = d.metrics["loads"]["arm_mean_force"];
+        const Json& a = member(member(d.metrics, "loads"), "arm_mean_force");
+        if (!a.isArray()) continue;
         md << "| " << d.label << " | " << fmt(a[0].asDouble()) << " | " << fmt(a[1].asDouble()) << " | "
            << fmt(a[2].asDouble()) << " |\n";
     }

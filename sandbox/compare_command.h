@@ -5,7 +5,8 @@
 namespace rasp {
 
 struct CompareOptions {
-    std::vector<std::string> scenes;     ///< two or more scene files; the first is the baseline
+    std::vector<std::string> scenes;     ///< two or more scene files or results folders (a run's output, or
+                                         ///< `sandbox track`'s: used as they are); the first is the baseline
     std::string outDir;
     std::vector<std::string> overrides;  ///< --set, applied to every scene
     int resamples = 2000;                ///< bootstrap resamples

@@ -18,7 +18,7 @@ namespace {
 const char* kUsage =
     "usage: sandbox run SCENE.yaml -o OUT [--set key.path=value]... [--resume] [--quiet]\n"
     "       sandbox check SCENE.yaml [--set key.path=value]...\n"
-    "       sandbox compare A.yaml B.yaml [C.yaml...] -o OUT [--set key.path=value]... [--reuse]\n"
+    "       sandbox compare A B [C...] -o OUT [--set key.path=value]... [--reuse]   (scene files or results folders)\n"
     "                       [--resamples N] [--quiet]\n"
     "       sandbox render RUN_DIR [-o OUT] [--cameras FILE.yaml] [--set cameras.N.key=value]... [--camera NAME]...\n"
     "                      [--no-video] [--quiet]\n"
@@ -36,6 +36,7 @@ const char* kUsage =
     "compare  run two or more designs (the first is the baseline) into OUT/NAME and write OUT/compare.md,\n"
     "         compare.json and plots: metric deltas with bootstrap confidence intervals, capture, loads;\n"
     "         --reuse keeps designs that already have OUT/NAME/metrics.json\n"
+    "         a results folder (a run's output, or sandbox track's) is compared as it is, not run\n"
     "render   render a run's frames again from the states it saved (RUN_DIR/frames/states), with its cameras\n"
     "         (RUN_DIR/frames/states/cameras.yaml) or changed ones; writes OUT/CAMERA/frame_*.png,\n"
     "         calibration.yaml and OUT/CAMERA.mp4 (OUT defaults to RUN_DIR/render)\n"
@@ -121,7 +122,7 @@ int main(int argc, char** argv) {
                     o.scenes.push_back(s);
                 }
             }
-            if (o.scenes.size() < 2) return usage("compare needs at least two scene files");
+            if (o.scenes.size() < 2) return usage("compare needs at least two scene files or results folders");
             if (o.outDir.empty()) return usage("compare needs -o OUT");
             return rasp::compareCommand(o);
         }

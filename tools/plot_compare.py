@@ -93,9 +93,13 @@ def load_design(label, d):
     cap = meta.get("capture") if isinstance(meta.get("capture"), dict) else {}
     cf, mf = num(cap.get("count_fraction")), num(cap.get("mass_fraction"))
     n_cup = sum(1 for f in fates if f == "cup")
-    if cf is None and rows:
+    if any(f == "unknown" for f in fates):  # footage (sandbox track): where cuttings went is not observed
+        rows_known = False
+    else:
+        rows_known = True
+    if cf is None and rows and rows_known:
         cf = n_cup / len(rows)
-    if mf is None and rows and all(m is not None for m in masses):
+    if mf is None and rows and rows_known and all(m is not None for m in masses):
         tot = sum(masses)
         if tot > 0:
             mf = sum(m for m, f in zip(masses, fates) if f == "cup") / tot

@@ -15,10 +15,14 @@ field() { /usr/bin/python3 -c "import json,sys; j=json.load(open(sys.argv[1]))
 for k in sys.argv[2].split('.'): j=j[k]
 print(j)" "$1" "$2"; }
 out=out/bench/render_run
-build/sandbox run scenes/dual_rasp_preview.yaml -o $out/camera --quiet --set 'cameras.0.resolution=[1280,800]'
+# The bed is settled (and cached) before either timed run, so that neither pays for it.
+build/sandbox run scenes/dual_rasp_preview.yaml -o $out/warm --quiet --set 'cameras=[]' --set time.duration=1.0e-5 \
+  --set metrics.window.stop=1.0e-5
 build/sandbox run scenes/dual_rasp_preview.yaml -o $out/none --quiet --set 'cameras=[]'
-printf "preview run, 1280 x 800 at 2000 fps: %s frames, rendering %.1f s of a %.1f s step loop (%.1f %%); whole run %.1f s with the camera, %.1f s without\n" \
+build/sandbox run scenes/dual_rasp_preview.yaml -o $out/camera --quiet --set 'cameras.0.resolution=[1280,800]'
+printf "preview run, 1280 x 800 at 2000 fps: %s frames; capturing, saving and rendering them %.1f s of a %.1f s step loop (%.1f %%)\n" \
   "$(field $out/camera/summary.json frames.written)" "$(field $out/camera/summary.json frames.render_wall_time_s)" \
   "$(field $out/camera/summary.json step_loop_wall_time_s)" \
-  "$(/usr/bin/python3 -c "import json; print(100*json.load(open('$out/camera/summary.json'))['frames']['share_of_step_loop'])")" \
+  "$(/usr/bin/python3 -c "import json; print(100*json.load(open('$out/camera/summary.json'))['frames']['share_of_step_loop'])")"
+printf "whole run with the camera %.1f s (incl. the MP4), without %.1f s\n" \
   "$(field $out/camera/summary.json wall_time_s)" "$(field $out/none/summary.json wall_time_s)"

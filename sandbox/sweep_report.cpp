@@ -65,6 +65,22 @@ MatrixStats overRepeats(const std::vector<std::vector<std::vector<double>>>& per
     return s;
 }
 
+/// The study's normalisation (docs/sensitivity.md): every repeat's matrix divided by the largest finite
+/// entry of the mean matrix, so the most sensitive parameter-metric pair is 1. Returns that largest entry.
+using Matrices = std::vector<std::vector<std::vector<double>>>;
+double normaliseByLargestMean(const Matrices& perRepeat, const MatrixStats& s, Matrices& index) {
+    double top = 0;
+    for (const auto& row : s.mean)
+        for (double v : row)
+            if (std::isfinite(v)) top = std::max(top, v);
+    for (size_t r = 0; r < perRepeat.size(); ++r) {
+        index[r] = perRepeat[r];
+        for (auto& row : index[r])
+            for (double& v : row) v = top > 0 ? v / top : v;
+    }
+    return top;
+}
+
 }  // namespace
 
 SweepDesign makeSweepDesign(const SweepDef& def) {
@@ -209,15 +225,7 @@ std::vector<std::pair<std::string, double>> writeSweepReport(const SweepDef& def
                 }
         }
         const MatrixStats s = overRepeats(rr);
-        double top = 0;
-        for (const auto& row : s.mean)
-            for (double v : row)
-                if (std::isfinite(v)) top = std::max(top, v);
-        for (int r = 0; r < R; ++r) {
-            index[size_t(r)] = rr[size_t(r)];
-            for (auto& row : index[size_t(r)])
-                for (double& v : row) v = top > 0 ? v / top : v;
-        }
+        const double top = normaliseByLargestMean(rr, s, index);
         Json o = Json::object();
         o["relative_range_mean"] = matrixJson(s.mean);
         o["relative_range_std"] = matrixJson(s.std);
@@ -260,15 +268,7 @@ std::vector<std::pair<std::string, double>> writeSweepReport(const SweepDef& def
             }
         }
         const MatrixStats sRel = overRepeats(rel);
-        double top = 0;
-        for (const auto& row : sRel.mean)
-            for (double v : row)
-                if (std::isfinite(v)) top = std::max(top, v);
-        for (int r = 0; r < R; ++r) {
-            index[size_t(r)] = rel[size_t(r)];
-            for (auto& row : index[size_t(r)])
-                for (double& v : row) v = top > 0 ? v / top : v;
-        }
+        const double top = normaliseByLargestMean(rel, sRel, index);
         Json o = Json::object();
         o["trajectories"] = int64_t(def.morrisTrajectories);
         o["levels"] = int64_t(def.morrisLevels);

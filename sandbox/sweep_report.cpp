@@ -81,6 +81,15 @@ double normaliseByLargestMean(const Matrices& perRepeat, const MatrixStats& s, M
     return top;
 }
 
+/// "| parameter | METRIC | ... |" and its separator row: the head of every parameters x metrics table.
+void parameterTableHeader(std::ostream& md, const SweepDef& def) {
+    md << "| parameter |";
+    for (const auto& m : def.metrics) md << " " << m.name << " |";
+    md << "\n|---|";
+    for (size_t m = 0; m < def.metrics.size(); ++m) md << "---|";
+    md << "\n";
+}
+
 }  // namespace
 
 SweepDesign makeSweepDesign(const SweepDef& def) {
@@ -353,11 +362,7 @@ std::vector<std::pair<std::string, double>> writeSweepReport(const SweepDef& def
     // ---- sensitivity.md -------------------------------------------------------------------------------------
     md << "## " << indexName << " (parameters x metrics)\n\n" << indexMeaning << "."
        << (R > 1 ? " Entries are the mean over repeats +- the standard deviation over repeats." : "") << "\n\n";
-    md << "| parameter |";
-    for (const auto& m : def.metrics) md << " " << m.name << " |";
-    md << "\n|---|";
-    for (size_t m = 0; m < M; ++m) md << "---|";
-    md << "\n";
+    parameterTableHeader(md, def);
     for (size_t i = 0; i < P; ++i) {
         md << "| " << def.parameters[i].name << " |";
         for (size_t m = 0; m < M; ++m) {
@@ -398,11 +403,8 @@ std::vector<std::pair<std::string, double>> writeSweepReport(const SweepDef& def
                    << cell("mu_star_mean") << " | " << cell("sigma_mean") << " |\n";
             }
     } else {
-        md << "\n## First-order Sobol indices S_i\n\n| parameter |";
-        for (const auto& m : def.metrics) md << " " << m.name << " |";
-        md << "\n|---|";
-        for (size_t m = 0; m < M; ++m) md << "---|";
-        md << "\n";
+        md << "\n## First-order Sobol indices S_i\n\n";
+        parameterTableHeader(md, def);
         for (size_t i = 0; i < P; ++i) {
             md << "| " << def.parameters[i].name << " |";
             for (size_t m = 0; m < M; ++m) {

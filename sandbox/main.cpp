@@ -5,19 +5,27 @@
 #include <exception>
 #include <string>
 
+#include "render/render_command.h"
 #include "sandbox/bullet_settings.h"
 #include "sandbox/compare_command.h"
 #include "sandbox/diagnose_command.h"
 #include "sandbox/part_generator.h"
 #include "sandbox/errors.h"
 #include "sandbox/run_command.h"
+#include "sandbox/sweep_command.h"
+#include "sandbox/track_command.h"
 
 namespace {
 const char* kUsage =
     "usage: sandbox run SCENE.yaml -o OUT [--set key.path=value]... [--resume] [--quiet]\n"
     "       sandbox check SCENE.yaml [--set key.path=value]...\n"
-    "       sandbox compare A.yaml B.yaml [C.yaml...] -o OUT [--set key.path=value]... [--reuse]\n"
+    "       sandbox compare A B [C...] -o OUT [--set key.path=value]... [--reuse]   (scene files or results folders)\n"
     "                       [--resamples N] [--quiet]\n"
+    "       sandbox render RUN_DIR [-o OUT] [--cameras FILE.yaml] [--set cameras.N.key=value]... [--camera NAME]...\n"
+    "                      [--no-video] [--quiet]\n"
+    "       sandbox sweep SWEEP.yaml -o OUT [-j N] [--set key.path=value]... [--max-cases N] [--no-plots]\n"
+    "                     [--list] [--quiet]        (also under mpirun: cases shared among the ranks)\n"
+    "       sandbox track VIDEO_OR_FRAME_DIR --camera CALIBRATION.yaml -o OUT --fps F --plane-y Y [options]\n"
     "       sandbox diagnose MEASUREMENT.yaml -o OUT [--resamples N] [--seed S] [--no-plots] [--quiet]\n"
     "       sandbox make-cutter SPEC.yaml -o OUT.stl\n"
     "       sandbox version\n"
@@ -30,6 +38,16 @@ const char* kUsage =
     "compare  run two or more designs (the first is the baseline) into OUT/NAME and write OUT/compare.md,\n"
     "         compare.json and plots: metric deltas with bootstrap confidence intervals, capture, loads;\n"
     "         --reuse keeps designs that already have OUT/NAME/metrics.json\n"
+    "         a results folder (a run's output, or sandbox track's) is compared as it is, not run\n"
+    "render   render a run's frames again from the states it saved (RUN_DIR/frames/states), with its cameras\n"
+    "         (RUN_DIR/frames/states/cameras.yaml) or changed ones; writes OUT/CAMERA/frame_*.png,\n"
+    "         calibration.yaml and OUT/CAMERA.mp4 (OUT defaults to RUN_DIR/render)\n"
+    "sweep    sensitivity analysis (docs/sensitivity.md): runs every case of the sweep into OUT/cases/ (-j at\n"
+    "         once; finished cases are skipped, so a re-run resumes), then writes OUT/sensitivity.md, .json,\n"
+    "         cases.csv and plots; --max-cases N stops after N new cases (exit 3; run again to continue);\n"
+    "         --list prints the cases (name and --set options) without running them\n"
+    "track    particle tracking in high-speed footage (MP4/AVI or PNG frames): OUT/tracks.csv (flow_tracks),\n"
+    "         metrics.json/csv as a run's, detections.csv, overlay.mp4; options in docs/tracker.md\n"
     "diagnose measured data (drop tests) vs the simulation: where it disagrees, the likely physical cause\n"
     "         (none, restitution_offset, velocity_dependent_restitution, air_drag or unexplained), the fitted\n"
     "         extension and its held-out gain; writes OUT/diagnosis.json, diagnosis.md and plots\n"
@@ -88,6 +106,7 @@ int main(int argc, char** argv) {
             if (scene.empty()) return usage("check needs a scene file");
             return rasp::checkScene(scene, sets);
         }
+        if (cmd == "track") return rasp::trackCommand(std::vector<std::string>(argv + 2, argv + argc));
         if (cmd == "make-cutter") return rasp::makePartCommand(std::vector<std::string>(argv + 2, argv + argc));
         if (cmd == "compare") {
             rasp::CompareOptions o;
@@ -108,7 +127,7 @@ int main(int argc, char** argv) {
                     o.scenes.push_back(s);
                 }
             }
-            if (o.scenes.size() < 2) return usage("compare needs at least two scene files");
+            if (o.scenes.size() < 2) return usage("compare needs at least two scene files or results folders");
             if (o.outDir.empty()) return usage("compare needs -o OUT");
             return rasp::compareCommand(o);
         }
@@ -141,6 +160,60 @@ int main(int argc, char** argv) {
             if (o.measurementPath.empty()) return usage("diagnose needs a measurement file");
             if (o.outDir.empty()) return usage("diagnose needs -o OUT");
             return rasp::diagnoseCommand(o);
+        }
+        if (cmd == "sweep") {
+            rasp::SweepOptions o;
+            bool noPlots = false;
+            for (int a = 2; a < argc; ++a) {
+                const std::string s = argv[a];
+                std::string error;
+                if (sharedOption(argc, argv, a, o.outDir, o.overrides, o.quiet, error)) {
+                    if (!error.empty()) return usage(error.c_str());
+                } else if (s == "-j" || s == "--max-cases") {
+                    if (++a >= argc || std::atoi(argv[a]) < 1) return usage((s + " needs a number >= 1").c_str());
+                    (s == "-j" ? o.jobs : o.maxCases) = std::atoi(argv[a]);
+                } else if (s == "--no-plots") {
+                    noPlots = true;
+                } else if (s == "--list") {
+                    o.listOnly = true;
+                } else if (!s.empty() && s[0] == '-') {
+                    return usage(("unknown option '" + s + "'").c_str());
+                } else if (o.sweepPath.empty()) {
+                    o.sweepPath = s;
+                } else {
+                    return usage(("unexpected argument '" + s + "'").c_str());
+                }
+            }
+            o.plots = !noPlots;
+            if (o.sweepPath.empty()) return usage("sweep needs a sweep file");
+            if (o.outDir.empty()) return usage("sweep needs -o OUT");
+            return rasp::sweepCommand(o);
+        }
+        if (cmd == "render") {
+            rasp::RenderOptions o;
+            for (int a = 2; a < argc; ++a) {
+                const std::string s = argv[a];
+                std::string error;
+                if (sharedOption(argc, argv, a, o.outDir, o.overrides, o.quiet, error)) {
+                    if (!error.empty()) return usage(error.c_str());
+                } else if (s == "--cameras") {
+                    if (++a >= argc) return usage("--cameras needs a YAML file");
+                    o.camerasFile = argv[a];
+                } else if (s == "--camera") {
+                    if (++a >= argc) return usage("--camera needs a camera name");
+                    o.only.push_back(argv[a]);
+                } else if (s == "--no-video") {
+                    o.video = false;
+                } else if (!s.empty() && s[0] == '-') {
+                    return usage(("unknown option '" + s + "'").c_str());
+                } else if (o.runDir.empty()) {
+                    o.runDir = s;
+                } else {
+                    return usage(("unexpected argument '" + s + "'").c_str());
+                }
+            }
+            if (o.runDir.empty()) return usage("render needs the output folder of a run");
+            return rasp::renderCommand(o);
         }
         if (cmd == "run") {
             rasp::RunOptions o;

@@ -21,9 +21,9 @@ constexpr double kRestSpeed = 1e-3;     ///< ... slower than this [m/s]: at rest
 }
 
 DropSimulator::DropSimulator(const Scene& baseline) : scene_(baseline) {
-    // One simulation per worker; one worker for now: with several native threads, the OpenMP regions
-    // of the step loop (serial for one particle) cost futex system calls that made runs 20× slower.
-    const int nThreads = 1;
+    // One simulation per worker thread (omp_get_max_threads(): OMP_NUM_THREADS or the cores). A
+    // one-particle step enters no OpenMP construct (parallel_loop.h), so the workers do not contend.
+    const int nThreads = std::max(1, omp_get_max_threads());
     for (int k = 0; k < nThreads; ++k) sims_.push_back(std::make_unique<Simulation>(scene_));
     const World& w = sims_[0]->world();
     if (w.size() != 1 || !w.clumps.empty())

@@ -188,13 +188,17 @@ void computeToolForces(World& w, ForceScratch& s) {
         }
     }
     const double dt = w.dt;
-#pragma omp parallel if (n >= kParallelMin)
-    {
+    // Per-thread scratch, so that the per-particle body allocates nothing in the steady state.
+    struct Scratch {
         std::vector<TriangleHit> hits;
         std::vector<ToolContact> fresh;
         std::vector<char> used;
-#pragma omp for schedule(dynamic, 256)
-        for (int i = 0; i < n; ++i) {
+    };
+    auto particle = [&](int i, Scratch& sc) {
+        std::vector<TriangleHit>& hits = sc.hits;
+        std::vector<ToolContact>& fresh = sc.fresh;
+        std::vector<char>& used = sc.used;
+        {
             std::vector<ToolContact>& old = w.toolContacts[i];
             if (old.empty()) {
                 // Fast reject before any work: most particles touch no tool.
@@ -212,7 +216,7 @@ void computeToolForces(World& w, ForceScratch& s) {
                         any = dist < w.radius[i] && dist > -w.radius[i];
                     }
                 }
-                if (!any) continue;
+                if (!any) return;
             }
             fresh.clear();
             used.assign(old.size(), 0);
@@ -277,6 +281,19 @@ void computeToolForces(World& w, ForceScratch& s) {
                 }
             }
             old = fresh;
+        }
+    };
+    // Below kParallelMin no OpenMP construct is entered at all: even a serialised region's work-sharing
+    // barriers cost futex system calls (≈ 10 µs per step, measured on the one-particle drop simulator).
+    if (n < kParallelMin) {
+        Scratch sc;
+        for (int i = 0; i < n; ++i) particle(i, sc);
+    } else {
+#pragma omp parallel
+        {
+            Scratch sc;
+#pragma omp for schedule(dynamic, 256)
+            for (int i = 0; i < n; ++i) particle(i, sc);
         }
     }
     // Reaction loads, summed in particle order.

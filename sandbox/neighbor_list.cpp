@@ -6,18 +6,15 @@
 
 #include <omp.h>
 
+#include "sandbox/parallel_loop.h"
+
 namespace rasp {
 
 bool NeighborList::needsRebuild(const std::vector<Vec3>& x) const {
     if (xAtBuild.size() != x.size()) return true;
     const double lim2 = 0.25 * skin_ * skin_;
     const size_t n = x.size();
-    int flag = 0;
-#pragma omp parallel for reduction(| : flag) schedule(static) if (n >= size_t(kParallelMin))
-    for (size_t i = 0; i < n; ++i) {
-        if ((x[i] - xAtBuild[i]).squaredNorm() > lim2) flag |= 1;
-    }
-    return flag != 0;
+    return particleLoopAny(int(n), [&](int i) { return (x[i] - xAtBuild[i]).squaredNorm() > lim2; });
 }
 
 namespace {
@@ -61,33 +58,41 @@ void NeighborList::build(const std::vector<Vec3>& x, const std::vector<double>& 
     // the same for any thread count.
     std::vector<int> rowLen(n), rowOffset(n), rowThread(n);
     std::vector<std::vector<int>> buffers;
-#pragma omp parallel if (n >= kParallelMin)
-    {
-#pragma omp single
-        buffers.resize(size_t(omp_get_num_threads()));
-        const int tid = omp_get_thread_num();
-        std::vector<int>& buf = buffers[size_t(tid)];
-        buf.clear();
-#pragma omp for schedule(dynamic, 256)
-        for (int i = 0; i < n; ++i) {
-            const size_t begin = buf.size();
-            for (int dz = -1; dz <= 1; ++dz)
-                for (int dy = -1; dy <= 1; ++dy)
-                    for (int dx = -1; dx <= 1; ++dx) {
-                        const int64_t ax = cx[i] + dx, ay = cy[i] + dy, az = cz[i] + dz;
-                        const uint32_t b = uint32_t(cellHash(ax, ay, az) & (nBuckets - 1));
-                        for (int k = bucketStart[b]; k < bucketStart[b + 1]; ++k) {
-                            const int j = bucketItems[k];
-                            if (j <= i || cx[j] != ax || cy[j] != ay || cz[j] != az) continue;
-                            if (clump[i] >= 0 && clump[i] == clump[j]) continue;
-                            const double cut = radius[i] + radius[j] + skin_;
-                            if ((x[i] - x[j]).squaredNorm() < cut * cut) buf.push_back(j);
-                        }
+    auto row = [&](int i, std::vector<int>& buf, int tid) {
+        const size_t begin = buf.size();
+        for (int dz = -1; dz <= 1; ++dz)
+            for (int dy = -1; dy <= 1; ++dy)
+                for (int dx = -1; dx <= 1; ++dx) {
+                    const int64_t ax = cx[i] + dx, ay = cy[i] + dy, az = cz[i] + dz;
+                    const uint32_t b = uint32_t(cellHash(ax, ay, az) & (nBuckets - 1));
+                    for (int k = bucketStart[b]; k < bucketStart[b + 1]; ++k) {
+                        const int j = bucketItems[k];
+                        if (j <= i || cx[j] != ax || cy[j] != ay || cz[j] != az) continue;
+                        if (clump[i] >= 0 && clump[i] == clump[j]) continue;
+                        const double cut = radius[i] + radius[j] + skin_;
+                        if ((x[i] - x[j]).squaredNorm() < cut * cut) buf.push_back(j);
                     }
-            std::sort(buf.begin() + long(begin), buf.end());
-            rowLen[i] = int(buf.size() - begin);
-            rowOffset[i] = int(begin);
-            rowThread[i] = tid;
+                }
+        std::sort(buf.begin() + long(begin), buf.end());
+        rowLen[i] = int(buf.size() - begin);
+        rowOffset[i] = int(begin);
+        rowThread[i] = tid;
+    };
+    // Below kParallelMin no OpenMP construct is entered (a serialised region's barriers still cost
+    // futex system calls, see force_loop.h).
+    if (n < kParallelMin) {
+        buffers.resize(1);
+        for (int i = 0; i < n; ++i) row(i, buffers[0], 0);
+    } else {
+#pragma omp parallel
+        {
+#pragma omp single
+            buffers.resize(size_t(omp_get_num_threads()));
+            const int tid = omp_get_thread_num();
+            std::vector<int>& buf = buffers[size_t(tid)];
+            buf.clear();
+#pragma omp for schedule(dynamic, 256)
+            for (int i = 0; i < n; ++i) row(i, buf, tid);
         }
     }
 
@@ -97,11 +102,10 @@ void NeighborList::build(const std::vector<Vec3>& x, const std::vector<double>& 
     std::vector<ContactHistory> newHistory(newStart[n]);
     std::vector<char> newTouching(newStart[n], 0);
     const bool haveOld = rowStart.size() == size_t(n + 1);
-#pragma omp parallel for schedule(static) if (n >= kParallelMin)
-    for (int i = 0; i < n; ++i) {
+    particleLoop(n, [&](int i) {
         const int* src = buffers[size_t(rowThread[i])].data() + rowOffset[i];
         std::copy(src, src + rowLen[i], newPartner.begin() + newStart[i]);
-        if (!haveOld) continue;
+        if (!haveOld) return;
         // Carry history over: both rows are sorted, merge them.
         int ko = rowStart[i];
         const int koEnd = rowStart[i + 1];
@@ -112,7 +116,7 @@ void NeighborList::build(const std::vector<Vec3>& x, const std::vector<double>& 
                 newTouching[k] = 1;
             }
         }
-    }
+    });
     rowStart.swap(newStart);
     partner.swap(newPartner);
     history.swap(newHistory);

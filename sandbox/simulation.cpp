@@ -10,6 +10,7 @@
 #include "sandbox/atomic_file.h"
 #include "sandbox/binary_blob.h"
 #include "sandbox/bullet_settings.h"
+#include "sandbox/parallel_loop.h"
 #include "sandbox/errors.h"
 #include "sandbox/fluid_drag.h"
 #include "sandbox/timestep_check.h"
@@ -72,14 +73,13 @@ void Simulation::computeForces() {
     model_->pairForces(w, neighbors_, scratch_);
     model_->toolForces(w, scratch_);
     const int n = int(w.size());
-#pragma omp parallel for schedule(static) if (n >= kParallelMin)
-    for (int i = 0; i < n; ++i)
+    particleLoop(n, [&](int i) {
         if (w.clump[i] < 0) w.force[i] += w.mass[i] * w.gravity;
+    });
     if (w.fluid) {
         // Drag on every sphere (clump members too: their forces are summed into the clump below).
         const FluidDef fluid = *w.fluid;
-#pragma omp parallel for schedule(static) if (n >= kParallelMin)
-        for (int i = 0; i < n; ++i) w.force[i] += sphereDragForce(fluid, w.radius[i], w.v[i]);
+        particleLoop(n, [&](int i) { w.force[i] += sphereDragForce(fluid, w.radius[i], w.v[i]); });
     }
     for (Clump& c : w.clumps) {
         c.force = c.mass * w.gravity;
@@ -94,12 +94,11 @@ void Simulation::computeForces() {
 void Simulation::kick(double h) {
     World& w = world_;
     const int n = int(w.size());
-#pragma omp parallel for schedule(static) if (n >= kParallelMin)
-    for (int i = 0; i < n; ++i) {
-        if (w.clump[i] >= 0) continue;
+    particleLoop(n, [&](int i) {
+        if (w.clump[i] >= 0) return;
         w.v[i] += h * w.invMass[i] * w.force[i];
         w.omega[i] += h * w.invInertia[i] * w.torque[i];
-    }
+    });
     for (Clump& c : w.clumps) {
         c.v += (h / c.mass) * c.force;
         c.angularMomentum += h * c.torque;
@@ -142,14 +141,14 @@ void Simulation::kickDrift(double h, double dt) {
     const bool haveList = neighbors_.xAtBuild.size() == w.size();
     const double lim2 = 0.25 * neighbors_.skin() * neighbors_.skin();
     int moved = haveList ? 0 : 1;
-#pragma omp parallel for schedule(static) reduction(| : moved) if (n >= kParallelMin)
-    for (int i = 0; i < n; ++i) {
-        if (w.clump[i] >= 0) continue;
-        w.v[i] += h * w.invMass[i] * w.force[i];
-        w.omega[i] += h * w.invInertia[i] * w.torque[i];
-        w.x[i] += dt * w.v[i];
-        if (haveList && (w.x[i] - neighbors_.xAtBuild[i]).squaredNorm() > lim2) moved |= 1;
-    }
+    if (particleLoopAny(n, [&](int i) {
+            if (w.clump[i] >= 0) return false;
+            w.v[i] += h * w.invMass[i] * w.force[i];
+            w.omega[i] += h * w.invInertia[i] * w.torque[i];
+            w.x[i] += dt * w.v[i];
+            return haveList && (w.x[i] - neighbors_.xAtBuild[i]).squaredNorm() > lim2;
+        }))
+        moved = 1;
     for (Clump& c : w.clumps) {
         c.v += (h / c.mass) * c.force;
         c.angularMomentum += h * c.torque;

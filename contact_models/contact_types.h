@@ -20,6 +20,13 @@ struct PairCoeffs {
     // Velocity-dependent restitution (restitution_law.h); yieldVelocity = 0: constant e, β above.
     double restitution = 0;     ///< e_0 [-], the pair's input restitution
     double yieldVelocity = 0;   ///< Thornton (1997) v_y [m/s]; > 0 turns e(v) = e_0 · e_Th(v) on
+    // Slip-weakening friction (hertz_mindlin.h): the Coulomb coefficient falls from μ_s = friction to
+    // μ_k over the slip D_c since the contact last stuck. makePairCoeffs sets μ_k = μ_s and 1/D_c = 0
+    // when the pair has no `kinetic_friction`.
+    double kineticFriction = 0;     ///< μ_k [-], 0 ≤ μ_k ≤ μ_s
+    double invWeakeningDistance = 0;///< 1/D_c [1/m]
+    // Cohesion (hertz_mindlin_epsd2.h): an attractive normal force k_c · π R* δ (SJKR-type).
+    double cohesionEnergyDensity = 0;  ///< k_c [J/m³ = N/m²]; 0 = no cohesion
 };
 
 /// Geometry and kinematics of one contact, i against j (j may be a tool). Normal points from j to i.
@@ -39,6 +46,7 @@ struct ContactHistory {
     Vec3 shear = Vec3::Zero();   ///< tangential spring displacement s [m]
     Vec3 rolling = Vec3::Zero(); ///< EPSD2 rolling spring moment M_r [N·m]
     double impactSpeed = 0;      ///< normal approach speed at first touch [m/s] (velocity-dependent e)
+    double slip = 0;             ///< slip since the contact last stuck [m] (slip-weakening friction)
 };
 
 /// Forces of one contact. The host applies force to i and −force to j.

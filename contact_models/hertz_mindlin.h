@@ -40,7 +40,8 @@ inline double normalForce(const Stiffness& k, double overlap, double vn) {
     return std::max(0.0, k.kn * overlap - k.gammaN * vn);
 }
 
-/// Tangential force on i [N]. Updates the shear history. |F_t| ≤ μ F_n (Coulomb).
+/// Tangential force on i [N]. Updates the shear history and the slip since the contact stuck.
+/// |F_t| ≤ μ F_n (Coulomb), μ from μ_s (sticking) to μ_k (sliding farther than D_c).
 inline Vec3 tangential(const PairCoeffs& p, const Stiffness& k, const Vec3& n, const Vec3& vt, double fn,
                        double dt, ContactHistory& h) {
     // Keep the spring in the current tangent plane: remove the normal part and restore its length, so a
@@ -53,16 +54,28 @@ inline Vec3 tangential(const PairCoeffs& p, const Stiffness& k, const Vec3& n, c
         if (s2p > 0.0) h.shear *= std::sqrt(s2 / s2p);
     }
     h.shear += vt * dt;  // s ← s + v_t Δt
-    const double fCrit = p.friction * fn;
+    // Static and kinetic friction as linear slip weakening (Ida 1972, J. Geophys. Res. 77, 3796; Palmer &
+    // Rice 1973, Proc. R. Soc. A 332, 527): μ = μ_s − (μ_s − μ_k) min(D/D_c, 1), D the slip since the
+    // contact last stuck. A contact that sticks holds up to μ_s F_n; gross sliding (D ≫ D_c) carries
+    // μ_k F_n. Nanometre micro-slip (partial slip of the least-loaded contact of a body that still
+    // sticks, the settling of a freshly placed contact) does not weaken it: an abrupt switch to μ_k at
+    // the first saturation of any spring makes a three-contact sled break away early and erratically
+    // (measured: 8.0–8.6° instead of 8.76° for μ_k = 0.13–0.145). Without `kinetic_friction`,
+    // μ_k = μ_s and 1/D_c = 0: μ = μ_s, no branch.
+    const double weak = std::min(h.slip * p.invWeakeningDistance, 1.0);
+    const double fCrit = (p.friction - (p.friction - p.kineticFriction) * weak) * fn;
     const Vec3 fSpring = -k.st * h.shear;
     const double fs2 = fSpring.squaredNorm();
     if (fs2 > fCrit * fCrit) {
         // Sliding: the spring is cut back to the Coulomb limit and carries the whole force; no damping
-        // while sliding (LIGGGHTS convention), so |F_t| = μ F_n exactly.
-        const double scale = fCrit / std::sqrt(fs2);
+        // while sliding (LIGGGHTS convention), so |F_t| = μ F_n exactly. The cut is this step's slip.
+        const double fs = std::sqrt(fs2);
+        const double scale = fCrit / fs;
+        h.slip += (fs - fCrit) / k.st;
         h.shear *= scale;
         return fSpring * scale;
     }
+    h.slip = 0;  // stuck: the contact heals at once (no ageing)
     Vec3 ft = fSpring - k.gammaT * vt;
     const double ft2 = ft.squaredNorm();
     if (ft2 > fCrit * fCrit) ft *= fCrit / std::sqrt(ft2);  // the damped force obeys Coulomb too

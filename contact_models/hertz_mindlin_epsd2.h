@@ -7,6 +7,8 @@
 
 namespace rasp {
 
+constexpr double kPiContact = 3.14159265358979323846;
+
 /// Hertz–Mindlin forces, with or without EPSD2 rolling resistance (shared by the two registered models).
 template <bool kRolling>
 [[gnu::always_inline]] inline ContactForce hertzMindlinContact(const PairCoeffs& p, const ContactGeometry& g,
@@ -29,8 +31,14 @@ template <bool kRolling>
     const double fn = hertz_mindlin::normalForce(k, g.overlap, vn);
     const Vec3 ft = hertz_mindlin::tangential(p, k, n, vt, fn, dt, h);
     const Vec3 mr = kRolling ? epsd2::rollingTorque(p, g, k.st, fn, dt, h) : Vec3(Vec3::Zero());
+    // Cohesion: an attractive normal force proportional to the Hertz contact area, F_c = k_c π a²,
+    // a² = R* δ (Johnson 1985, eq. 4.22), the simplified-JKR form of LIGGGHTS `cohesion sjkr` (there with
+    // the geometric lens area, ≈ 2π R* δ). Conservative (potential −k_c π R* δ²/2); friction and rolling
+    // resistance use the compressive Hertz force fn, which balances the applied load plus F_c.
+    // k_c = 0 (the default) costs one multiply-add.
+    const double fc = p.cohesionEnergyDensity * kPiContact * g.rEff * g.overlap;
     ContactForce out;
-    out.force = fn * n + ft;
+    out.force = (fn - fc) * n + ft;
     const Vec3 nxft = n.cross(ft);
     out.torqueI = -g.leverI * nxft + mr;  // τ_i = −c_i n × F_t − M_r
     out.torqueJ = -g.leverJ * nxft - mr;  // τ_j = −c_j n × F_t + M_r

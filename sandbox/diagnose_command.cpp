@@ -7,6 +7,7 @@
 #include "sandbox/atomic_file.h"
 #include "sandbox/drop_diagnosis.h"
 #include "sandbox/errors.h"
+#include "sandbox/incline_diagnosis.h"
 #include "sandbox/measurement.h"
 #include "sandbox/run_command.h"
 
@@ -29,16 +30,26 @@ std::string markdown(const Json& d) {
     o << "Measurement `" << d["measurement"].asString() << "`, baseline scene `" << d["scene"].asString()
       << "`, data `" << d["data"].asString() << "`.\n\n";
     o << "**Verdict: `" << d["verdict"].asString() << "`** — " << d["verdict_reason"].asString() << ".\n\n";
-    o << "Tracker noise σ = " << fmt(d["noise_m"].asDouble() * 1e6, "%.2f") << " µm (" << d["noise_source"].asString()
-      << "; the estimate from second differences is " << fmt(d["noise_estimated_m"].asDouble() * 1e6, "%.2f")
-      << " µm).\n\n";
-    o << "Baseline: rmse " << fmt(b["rmse"].asDouble() * 1e6, "%.2f") << " µm, χ²/dof = "
+    // Residual unit: µm for tracked positions; degrees for incline angle data (kind incline).
+    const bool deg = d.find("residual_unit") && d["residual_unit"].asString() == "deg";
+    const double scale = deg ? 1.0 : 1e6;
+    const char* unit = deg ? "°" : "µm";
+    if (deg)
+        o << "Angle noise σ = " << fmt(d["noise_deg"].asDouble(), "%.3f") << "° (" << d["noise_source"].asString()
+          << "; the pooled spread of repeated trials is " << fmt(d["noise_estimated_deg"].asDouble(), "%.3f") << "°).\n\n";
+    else
+        o << "Tracker noise σ = " << fmt(d["noise_m"].asDouble() * 1e6, "%.2f") << " µm (" << d["noise_source"].asString()
+          << "; the estimate from second differences is " << fmt(d["noise_estimated_m"].asDouble() * 1e6, "%.2f")
+          << " µm).\n\n";
+    o << "Baseline: rmse " << fmt(b["rmse"].asDouble() * scale, "%.3g") << " " << unit << ", χ²/dof = "
       << fmt(b["chi2_per_dof"].asDouble(), "%.3f") << " over " << fmt(b["dof"].asDouble(), "%.0f")
       << " degrees of freedom (consistent with the noise if χ² ≤ " << fmt(b["chi2_quantile_0999"].asDouble(), "%.1f")
       << ", the 0.999 quantile).\n\n";
-    o << "Fitted on drops " << d["split"]["train"].dump(0) << ", judged on held-out drops "
+    const char* what = d["kind"].asString() == "drop_test" ? "drops" : "trials";
+    o << "Fitted on " << what << " " << d["split"]["train"].dump(0) << ", judged on held-out " << what << " "
       << d["split"]["heldout"].dump(0) << ".\n\n";
-    o << "| cause | parameters (± 1σ) | training χ²/dof | ΔBIC vs baseline | held-out rmse [µm] | held-out χ²/dof |\n";
+    o << "| cause | parameters (± 1σ) | training χ²/dof | ΔBIC vs baseline | held-out rmse [" << unit
+      << "] | held-out χ²/dof |\n";
     o << "|---|---|---|---|---|---|\n";
     o << "| baseline | – | – | 0 | – | " << fmt(b["heldout_chi2_per_dof"].asDouble(), "%.3f") << " |\n";
     for (const Json& c : d["candidates"].asArray()) {
@@ -50,17 +61,20 @@ std::string markdown(const Json& d) {
         }
         o << "| " << c["cause"].asString() << " | " << ps << " | " << fmt(c["train_chi2_per_dof"].asDouble(), "%.3f")
           << " | " << fmt(c["delta_bic_vs_baseline"].asDouble(), "%.1f") << " | "
-          << fmt(c["heldout_rmse"].asDouble() * 1e6, "%.2f") << " | " << fmt(c["heldout_chi2_per_dof"].asDouble(), "%.3f")
+          << fmt(c["heldout_rmse"].asDouble() * scale, "%.3g") << " | " << fmt(c["heldout_chi2_per_dof"].asDouble(), "%.3f")
           << " |\n";
     }
-    o << "\nHeld-out gain of `" << g["model"].asString() << "`: rmse " << fmt(g["heldout_rmse_baseline"].asDouble() * 1e6, "%.2f")
-      << " µm → " << fmt(g["heldout_rmse_extended"].asDouble() * 1e6, "%.2f") << " µm, reduction "
+    o << "\nHeld-out gain of `" << g["model"].asString() << "`: rmse " << fmt(g["heldout_rmse_baseline"].asDouble() * scale, "%.3g")
+      << " " << unit << " → " << fmt(g["heldout_rmse_extended"].asDouble() * scale, "%.3g") << " " << unit << ", reduction "
       << fmt(100 * g["reduction"].asDouble(), "%.1f") << " % (95 % CI " << fmt(100 * g["ci95"][0].asDouble(), "%.1f")
       << " … " << fmt(100 * g["ci95"][1].asDouble(), "%.1f") << " %, " << g["bootstrap"].asString() << ").\n\n";
     o << "Rules and equations: docs/diagnose.md. Wall time " << fmt(d["wall_time_s"].asDouble(), "%.1f") << " s on "
       << d["threads"].asInt() << " threads.\n\n";
-    o << "![data vs models](diagnosis_tracks.png)\n\n![residuals](diagnosis_residuals.png)\n\n"
-      << "![restitution vs impact speed](diagnosis_restitution.png)\n";
+    if (d["kind"].asString() == "incline")
+        o << "![data vs models](diagnosis_incline.png)\n\n![residuals](diagnosis_residuals.png)\n";
+    else
+        o << "![data vs models](diagnosis_tracks.png)\n\n![residuals](diagnosis_residuals.png)\n\n"
+          << "![restitution vs impact speed](diagnosis_restitution.png)\n";
     return o.str();
 }
 
@@ -75,11 +89,11 @@ Json runDiagnosis(const DiagnoseOptions& opt) {
     Json d;
     switch (m.kind) {
         case Measurement::Kind::DropTest: d = diagnoseDropTest(m, s); break;
-        case Measurement::Kind::Incline:
+        case Measurement::Kind::Incline: d = diagnoseIncline(m, s); break;
         case Measurement::Kind::FlowTracks:
             throw InputError(opt.measurementPath + ": kind " + measurementKindName(m.kind) +
                              " is read and validated, but its diagnosis is not implemented yet (docs/diagnose.md); "
-                             "implemented: drop_test");
+                             "implemented: drop_test, incline");
     }
     Json plotData = d["plot_data"];
     Json& obj = d;

@@ -52,7 +52,8 @@ std::string join(const std::vector<std::string>& v) {
 std::vector<std::vector<std::string>> layouts(Measurement::Kind k) {
     switch (k) {
         case Measurement::Kind::DropTest: return {{"drop", "t", "x", "z"}, {"drop", "t", "z"}};
-        case Measurement::Kind::Incline: return {{"trial", "angle_deg"}, {"trial", "t", "s"}};
+        case Measurement::Kind::Incline:
+            return {{"trial", "angle_deg"}, {"trial", "angle_deg", "sled_mass_kg"}, {"trial", "t", "s"}};
         case Measurement::Kind::FlowTracks: return {{"track", "t", "x", "y", "z"}, {"track", "t", "x", "z"}};
     }
     return {};
@@ -90,7 +91,8 @@ void parseMeasurementCsv(const std::string& text, const std::string& file, Measu
     if (cols.empty())
         throw InputError(file + ":" + std::to_string(lineNo) + ": expected the header " + expected + " for kind " +
                          measurementKindName(m.kind) + ", found '" + join(header) + "'");
-    const bool angles = cols.back() == "angle_deg";
+    const bool angles = cols.size() > 1 && cols[1] == "angle_deg";
+    const bool masses = cols.back() == "sled_mass_kg";
     m.hasX = std::find(cols.begin(), cols.end(), "x") != cols.end();
     m.hasY = std::find(cols.begin(), cols.end(), "y") != cols.end();
     const UnitLimits lim = unitLimits(m.kind);
@@ -120,6 +122,13 @@ void parseMeasurementCsv(const std::string& text, const std::string& file, Measu
         if (angles) {
             if (!(v[1] > 0 && v[1] < 90))
                 throw InputError(where + ", column angle_deg: expected an angle in (0, 90) degrees, found " + f[1]);
+            if (masses) {
+                // A lab sled or sphere: grams written as kilograms would be ≥ 1000× too heavy.
+                if (!(v[2] > 0 && v[2] <= 10))
+                    throw InputError(where + ", column sled_mass_kg: expected a body mass in (0, 10] kg, found " + f[2] +
+                                     (v[2] > 10 ? " (grams? the file must be in SI units, kg)" : ""));
+                m.angleMass.push_back(v[2]);
+            }
             m.angles.emplace_back(f[0], v[1]);
             continue;
         }
@@ -159,7 +168,7 @@ void parseMeasurementCsv(const std::string& text, const std::string& file, Measu
 Measurement loadMeasurement(const std::string& path) {
     YamlDocument doc = YamlDocument::fromFile(path);
     const YamlNode root = doc.root();
-    root.expectMap({"kind", "scene", "data", "noise_m"});
+    root.expectMap({"kind", "scene", "data", "noise_m", "noise_deg"});
     Measurement m;
     m.file = path;
     const std::string kind = root.requireEnum("kind", "kind of measurement", {"drop_test", "incline", "flow_tracks"});
@@ -181,6 +190,12 @@ Measurement loadMeasurement(const std::string& path) {
     if (m.noise && *m.noise > 0.01)
         root.at("noise_m", "").fail("expected a tracker uncertainty in metres (< 0.01 m), found " +
                                     root.at("noise_m", "").describe() + " (millimetres?)");
+    m.noiseDeg = root.optionalDouble("noise_deg", Range::positive());
+    if (m.noiseDeg && m.kind != Measurement::Kind::Incline)
+        root.at("noise_deg", "").fail("noise_deg (angle uncertainty) applies to kind incline only, found kind " + kind);
+    if (m.noiseDeg && *m.noiseDeg > 5)
+        root.at("noise_deg", "").fail("expected an angle uncertainty in degrees (<= 5), found " +
+                                      root.at("noise_deg", "").describe());
     std::ifstream f(m.dataPath, std::ios::binary);
     if (!f) dataNode.fail("cannot read data file '" + m.dataPath + "'");
     std::stringstream ss;

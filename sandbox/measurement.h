@@ -9,7 +9,8 @@
 //
 // CSV columns (header required, SI units, world frame, z up):
 //   drop_test    drop,t,x,z (x optional)       one released-from-rest particle per drop id
-//   incline      trial,angle_deg               incipient-motion angles, or trial,t,s (sliding distance)
+//   incline      trial,angle_deg[,sled_mass_kg] incipient-motion angles (optionally per-trial body
+//                                              mass), or trial,t,s (sliding distance; docs/diagnose.md)
 //   flow_tracks  track,t,x,y,z or track,t,x,z  flight segments of particles
 // Anything malformed is an InputError naming the file, the row (1-based data row) and its line: missing
 // or unknown columns, a field that is not a finite number, time that does not increase within a
@@ -34,10 +35,13 @@ struct Measurement {
     std::string scenePath;     ///< resolved baseline scene path
     std::string dataPath;      ///< resolved CSV path
     std::optional<double> noise;  ///< tracker noise σ [m] if stated
+    std::optional<double> noiseDeg;  ///< incline: angle uncertainty σ [deg] per trial if stated
     bool hasX = false, hasY = false;  ///< which position columns the CSV has (z always, except angles)
     std::vector<MeasuredSeries> series;  ///< drops, tracks or sliding trials, in order of first appearance
     /// incline with trial,angle_deg: one incipient-motion angle per row [deg].
     std::vector<std::pair<std::string, double>> angles;
+    /// incline with trial,angle_deg,sled_mass_kg: the body mass of each angle row [kg] (else empty).
+    std::vector<double> angleMass;
 };
 
 const char* measurementKindName(Measurement::Kind k);

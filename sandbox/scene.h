@@ -31,6 +31,12 @@ struct PairDef {
     /// Optional `restitution_model: {law: thornton, yield_velocity}`: e(v) = restitution · e_Th(v/v_y)
     /// (contact_models/restitution_law.h). 0 = absent: e = restitution at every impact speed.
     double yieldVelocity = 0;    ///< Thornton (1997) yield velocity v_y [m/s]
+    /// Optional `kinetic_friction: {coefficient, weakening_distance}`: the Coulomb coefficient falls from
+    /// friction to μ_k ≤ friction over the slip D_c (contact_models/hertz_mindlin.h). Absent: μ_k = friction.
+    std::optional<double> kineticFriction;  ///< μ_k [-]
+    double weakeningDistance = 0;           ///< D_c [m] > 0 when kineticFriction is given
+    /// Optional `cohesion_energy_density`: attractive normal force k_c π R* δ (hertz_mindlin_epsd2.h).
+    double cohesionEnergyDensity = 0;       ///< k_c [J/m³]; 0 = absent
 };
 
 /// A still fluid around the particles (`fluid:` key; absent = vacuum). Drag on every sphere,

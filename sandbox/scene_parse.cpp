@@ -147,7 +147,8 @@ private:
     void parseInteractions(const YamlNode& n) {
         const std::vector<YamlNode> items = n.items();
         for (const YamlNode& item : items) {
-            item.expectMap({"pair", "restitution", "friction", "rolling_friction", "restitution_model"});
+            item.expectMap({"pair", "restitution", "friction", "rolling_friction", "restitution_model",
+                            "kinetic_friction", "cohesion_energy_density"});
             const YamlNode pair = item.at("pair", "the two material names, e.g. [zirconia, al6061]");
             if (!pair.isSequence() || pair.size() != 2) pair.failExpected("a pair of material names [A, B]");
             const std::vector<YamlNode> ab = pair.items();
@@ -169,6 +170,17 @@ private:
                 p.yieldVelocity = rm->requireDouble("yield_velocity", "Thornton (1997) yield velocity v_y [m/s]",
                                                     Range::positive());
             }
+            if (auto kf = item.find("kinetic_friction")) {
+                kf->expectMap({"coefficient", "weakening_distance"});
+                p.kineticFriction = kf->requireDouble("coefficient",
+                                                      "kinetic (sliding) friction coefficient [-] in [0, friction]",
+                                                      Range::closed(0, p.friction));
+                p.weakeningDistance = kf->requireDouble(
+                    "weakening_distance", "slip D_c [m] over which friction falls from static to kinetic", Range::positive());
+            }
+            if (item.find("cohesion_energy_density"))
+                p.cohesionEnergyDensity = item.requireDouble(
+                    "cohesion_energy_density", "cohesion energy density k_c [J/m^3] >= 0", Range::nonNegative());
             scene_.pairs.push_back(p);
             pairNodes_.push_back(pair);
         }

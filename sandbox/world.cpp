@@ -34,6 +34,9 @@ PairCoeffs makePairCoeffs(const MaterialDef& a, const MaterialDef& b, const Pair
     c.rollingFriction = p.rollingFriction;
     c.restitution = p.restitution;
     c.yieldVelocity = p.yieldVelocity;  // restitution_law.h; 0 = constant e
+    c.kineticFriction = p.kineticFriction ? *p.kineticFriction : p.friction;  // hertz_mindlin.h slip weakening
+    c.invWeakeningDistance = p.kineticFriction ? 1.0 / p.weakeningDistance : 0.0;
+    c.cohesionEnergyDensity = p.cohesionEnergyDensity;
     return c;
 }
 

@@ -14,7 +14,7 @@ constexpr double kEarlySlip = 1e-6;     ///< a fast pass stops once the body mov
 constexpr double kMinSlopeAccel = 3.5;  ///< a' lower bound in the lag estimate [m/s² per rad] (header)
 constexpr double kLagSafety = 1.5;      ///< restart this many lags before the fast detection
 constexpr double kMaxTiltDeg = 25.0;    ///< give up after this much tilt: no onset [deg]
-constexpr int kStepFactor = 8;          ///< default fitting step = scene dt × this (header)
+constexpr int kStepFactor = 16;         ///< largest fitting step = scene dt × this (header)
 
 /// Worst-case tilt [rad] between the onset and the body having slid `s` at tilt rate r [rad/s].
 double detectionLag(double s, double r) { return std::cbrt(6.0 * s * r * r / kMinSlopeAccel); }
@@ -37,6 +37,29 @@ struct WorldState {
         w.clumps = clumps;
     }
 };
+/// Period [s] of the fastest mode of the body resting on the plate: the normal spring
+/// k_n' = 2 E* sqrt(R δ) (dF/dδ of Hertz) at the rest overlap δ of the load per sphere plus the
+/// cohesive pull (4/3 E* sqrt(R) δ^{3/2} = W_c + k_c π R δ, bisection), against the body's mass (the
+/// clump members' m*), times 1.5 for the tangential and rolling springs (ω_r = sqrt(2.5 k_t/m) ≈ 1.3 ω_n
+/// for a sphere with k_t/k_n' = 4G*/E* ≈ 0.7).
+double restingContactPeriod(const Scene& sc, const World& w) {
+    const Clump& c = w.clumps[0];
+    const int i = c.members[0];
+    const Tool& t = w.tools[0];
+    const PairCoeffs& p = w.pair(w.material[size_t(i)], t.material);
+    const double r = w.radius[size_t(i)];
+    const double wc = c.mass * w.gravity.norm() / double(c.members.size());
+    const double kh = 4.0 / 3.0 * p.eStar * std::sqrt(r), kc = p.cohesionEnergyDensity * kPi * r;
+    double lo = 0, hi = 1e-9;
+    while (kh * std::pow(hi, 1.5) - kc * hi < wc) hi *= 2;
+    for (int it = 0; it < 100; ++it) {
+        const double mid = 0.5 * (lo + hi);
+        (kh * std::pow(mid, 1.5) - kc * mid < wc ? lo : hi) = mid;
+    }
+    const double kn = 2.0 * p.eStar * std::sqrt(r * hi);
+    (void)sc;
+    return 2 * kPi / (1.5 * std::sqrt(kn / c.mass));
+}
 }  // namespace
 
 InclineSimulator::InclineSimulator(const Scene& baseline) : scene_(baseline) {
@@ -109,8 +132,9 @@ InclineRun InclineSimulator::run(double massKg, double afterOnset) const {
 
     Simulation sim(sc);
     World& w = sim.world();
-    w.dt = step_;
-    const double h = step_;
+    // Step: ≤ 1/16 of the period of the stiffest resting-contact mode (header), which cohesion stiffens.
+    const double h = std::min(step_, restingContactPeriod(sc, w) / 16.0);
+    w.dt = h;
     const Tool& plate = w.tools[size_t(tool_)];
     const Vec3 n = plate.pose.rotation * plate.planeNormalLocal;
     const Vec3 axis = tilt.axis.normalized();

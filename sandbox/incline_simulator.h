@@ -17,10 +17,12 @@
 //    Δθ = (6 s ω²/a')^{1/3}, the slide s = a' ω τ³/6 of a body whose acceleration grows as a' Δθ,
 //    a' ≥ 3.5 m/s² for sliding or rolling, μ ≤ 1). Only the last pass, at the scene's rate ω, sees the
 //    onset and the slide, so the angle keeps the protocol's own detection lag (0.05° for μ_k = μ_s).
-//  * Step. The body rests in persistent contacts whose period (2π sqrt(m*/k_n) ≈ 0.8 ms for the sled)
-//    is far longer than the scene's dt, which the impact check set for 1 cm/s impacts. The fit steps
-//    at `step()` (default the scene's dt × 8); the diagnosis estimates the numerical error by running
-//    the baseline again at half the step and adds it to the noise.
+//  * Step. The body rests in persistent contacts whose period is far longer than the scene's dt, which
+//    the impact check set for 1 cm/s impacts. The fit steps at min(step(), T/16), T the period of the
+//    stiffest resting mode (normal spring at the rest overlap with the cohesive pull, ×1.5 for the
+//    tangential and rolling springs): 3.1e-5 s (10 dt) for the sled, 1.8e-5 s for the 1 mm sphere.
+//    The sled's onset angle moves by 5e-6° between dt and 10 dt (measured); the diagnosis estimates the
+//    numerical error by running the baseline again at half the step and adds it to the noise.
 // The scene must have one clump, one rotating plane tool and an experiment.inclined_plane entry;
 // anything else is an InputError.
 #include <optional>

@@ -172,3 +172,187 @@ TEST_CASE("incline simulator: onset angles match the rigid-body truth (sled slid
     const double truthB = incline_truth::onsetAngle(R, ball.sceneMass());
     CHECK(b.onsetAngleDeg == doctest::Approx(truthB).epsilon(0.005 / truthB));
 }
+
+namespace {
+
+/// Seeded random magnitude in [lo, hi].
+double draw(std::mt19937_64& g, double lo, double hi) { return lo + (hi - lo) * (double(g() >> 11) / 9007199254740992.0); }
+/// ±[lo, hi] with a random sign.
+double drawSigned(std::mt19937_64& g, double lo, double hi) { return (g() & 1 ? 1 : -1) * draw(g, lo, hi); }
+
+/// Writes the measurement (YAML + CSV) and runs the diagnosis.
+rasp::Json diagnose(const std::string& scene, const std::string& csv, const std::string& noiseLine, const std::string& tag) {
+    rasp::test::TempDir dir("incline_" + tag);
+    std::ofstream(dir / "data.csv") << csv;
+    std::ofstream(dir / "m.yaml") << "kind: incline\nscene: " << scene << "\ndata: data.csv\n" << noiseLine << "\n";
+    rasp::DiagnoseOptions o;
+    o.measurementPath = dir / "m.yaml";
+    o.quiet = true;
+    o.resamples = 500;
+    return rasp::runDiagnosis(o);
+}
+
+const rasp::Json& candidate(const rasp::Json& d, const std::string& cause) {
+    for (const rasp::Json& c : d["candidates"].asArray())
+        if (c["cause"].asString() == cause) return c;
+    FAIL("no candidate " << cause);
+    return d;
+}
+
+void requireGain(const rasp::Json& d) {
+    CHECK(d["gain"]["reduction"].asDouble() > 0);
+    CHECK(d["gain"]["ci95"][0].asDouble() > 0);
+}
+
+double sledMass() { return rasp::InclineSimulator(rasp::loadScene(kSled)).sceneMass(); }
+
+}  // namespace
+
+TEST_CASE("diagnose incline: a hidden friction offset in the angles is found and recalibrated") {
+    if (rasp::test::quickMode()) return;
+    std::mt19937_64 g(21);
+    incline_truth::Truth T;
+    T.muS = T.muK = 0.154 + drawSigned(g, 0.006, 0.02);  // the scene says 0.154
+    const double sigma = draw(g, 0.05, 0.2);
+    // Two sled masses (a plain and a loaded sled), so that cohesion, whose effect falls with the load,
+    // cannot mimic the offset: with one mass a raised angle is ambiguous (see the test below).
+    std::vector<double> m;
+    for (double f : {1.0, 2.0})
+        for (int k = 0; k < 5; ++k) m.push_back(f * sledMass());
+    const rasp::Json d = diagnose(kSled, incline_truth::angleCsv(T, m, true, sigma, 31), "noise_deg: " + std::to_string(sigma), "offset");
+    INFO(d["verdict_reason"].asString() << " mu " << T.muS << " sigma " << sigma);
+    CHECK(d["verdict"].asString() == "friction_offset");
+    const rasp::Json& c = candidate(d, "friction_offset");
+    // Recovered within 3σ of the fit plus 2e-4 (the DEM–truth angle agreement, 0.005° ≈ 9e-5 in μ).
+    CHECK(std::abs(c["parameters"]["friction"].asDouble() - T.muS) <
+          3 * c["uncertainty_1sigma"]["friction"].asDouble() + 2e-4);
+    requireGain(d);
+}
+
+TEST_CASE("diagnose incline: hidden cohesion is told from a friction offset by sleds of different mass") {
+    if (rasp::test::quickMode()) return;
+    std::mt19937_64 g(22);
+    const double m0 = sledMass();
+    incline_truth::Truth T;
+    T.eStar = eStarStudy();
+    // k_c so that the pull is 5–20 % of the scene sled's weight at rest (tan θ rises by that fraction).
+    const double frac = draw(g, 0.05, 0.2);
+    {
+        double lo = 0, hi = 1e7;
+        for (int it = 0; it < 100; ++it) {
+            T.cohesion = 0.5 * (lo + hi);
+            (incline_truth::cohesionForce(T, m0, 0) < frac * m0 * 9.81 ? lo : hi) = T.cohesion;
+        }
+    }
+    const double sigma = draw(g, 0.05, 0.15);
+    std::vector<double> m;
+    for (double f : {0.5, 2.0})
+        for (int k = 0; k < 5; ++k) m.push_back(f * m0);
+    const rasp::Json d = diagnose(kSled, incline_truth::angleCsv(T, m, true, sigma, 32), "noise_deg: " + std::to_string(sigma), "cohesion");
+    INFO(d["verdict_reason"].asString() << " k_c " << T.cohesion << " sigma " << sigma);
+    CHECK(d["verdict"].asString() == "cohesion");
+    const rasp::Json& c = candidate(d, "cohesion");
+    // Recovered within 10 % + 3σ (the cohesive pull is 5–20 % of the load; 10 % of it is ≤ 0.03° of angle).
+    CHECK(std::abs(c["parameters"]["cohesion_energy_density"].asDouble() - T.cohesion) <
+          0.1 * T.cohesion + 3 * c["uncertainty_1sigma"]["cohesion_energy_density"].asDouble());
+    requireGain(d);
+}
+
+TEST_CASE("diagnose incline: cohesion from one sled mass is not identifiable and is not named") {
+    if (rasp::test::quickMode()) return;
+    // tan θ = μ (1 + F_c / (m g cos θ)): with one mass, a friction offset explains the same angles.
+    const double m0 = sledMass();
+    incline_truth::Truth T;
+    T.eStar = eStarStudy();
+    T.cohesion = 4e4;
+    const rasp::Json d = diagnose(kSled, incline_truth::angleCsv(T, std::vector<double>(10, m0), false, 0.1, 33), "noise_deg: 0.1", "coh1");
+    INFO(d["verdict_reason"].asString());
+    CHECK(d["verdict"].asString() != "cohesion");
+    CHECK(d["verdict"].asString() != "none");
+}
+
+TEST_CASE("diagnose incline: a hidden rolling resistance is found from a rolling sphere's angles") {
+    if (rasp::test::quickMode()) return;
+    std::mt19937_64 g(23);
+    incline_truth::Truth T;
+    T.startDeg = 2;
+    T.rolls = true;
+    // The scene says 0.05; the truth's is lower (the scene overestimates the resistance). A higher μ_r
+    // from one sphere size is ambiguous with cohesion (tan θ = μ_r (1 + F_c/N), and F_c/N changes only
+    // as N^{-1/3} with the mass), and the diagnosis says so: unexplained, not a forced name.
+    T.muR = 0.05 - draw(g, 0.005, 0.025);
+    const double sigma = draw(g, 0.05, 0.2);
+    const double mb = rasp::InclineSimulator(rasp::loadScene(kBall)).sceneMass();
+    const rasp::Json d = diagnose(kBall, incline_truth::angleCsv(T, std::vector<double>(10, mb), false, sigma, 34),
+                                  "noise_deg: " + std::to_string(sigma), "rolling");
+    INFO(d["verdict_reason"].asString() << " mu_r " << T.muR << " sigma " << sigma);
+    CHECK(d["verdict"].asString() == "rolling_resistance");
+    const rasp::Json& c = candidate(d, "rolling_resistance");
+    CHECK(std::abs(c["parameters"]["rolling_friction"].asDouble() - T.muR) <
+          3 * c["uncertainty_1sigma"]["rolling_friction"].asDouble() + 2e-4);
+    requireGain(d);
+}
+
+TEST_CASE("diagnose incline: hidden kinetic friction is found from the slide s(t)") {
+    if (rasp::test::quickMode()) return;
+    std::mt19937_64 g(24);
+    incline_truth::Truth T;
+    T.muK = 0.154 - draw(g, 0.004, 0.02);
+    const double sigma = draw(g, 5e-6, 2e-5);
+    const std::string csv = incline_truth::slideCsv(T, sledMass(), 6, 250, sigma, 0.2, 0.4, 0.05, 35);
+    const rasp::Json d = diagnose(kSled, csv, "noise_m: " + std::to_string(sigma), "kinetic");
+    INFO(d["verdict_reason"].asString() << " mu_k " << T.muK << " sigma " << sigma);
+    CHECK(d["verdict"].asString() == "kinetic_friction");
+    const rasp::Json& c = candidate(d, "kinetic_friction");
+    // Within 3σ + 5e-4 (the 1 µm slip weakening of the DEM against the truth's abrupt drop: 1 % of the slide).
+    CHECK(std::abs(c["parameters"]["kinetic_friction"].asDouble() - T.muK) <
+          3 * c["uncertainty_1sigma"]["kinetic_friction"].asDouble() + 5e-4);
+    requireGain(d);
+}
+
+TEST_CASE("diagnose incline: clean angles give none (several seeds)") {
+    const int seeds = rasp::test::quickMode() ? 1 : 3;
+    for (int s = 0; s < seeds; ++s) {
+        incline_truth::Truth T;
+        const rasp::Json d = diagnose(kSled, incline_truth::angleCsv(T, std::vector<double>(10, sledMass()), false, 0.1, 40 + s),
+                                      "noise_deg: 0.1", "clean");
+        INFO("seed " << s << ": " << d["verdict_reason"].asString());
+        CHECK(d["verdict"].asString() == "none");
+    }
+}
+
+TEST_CASE("diagnose incline: a clean slide gives none") {
+    if (rasp::test::quickMode()) return;
+    incline_truth::Truth T;
+    const rasp::Json d = diagnose(kSled, incline_truth::slideCsv(T, sledMass(), 6, 250, 1e-5, 0.2, 0.4, 0.05, 45),
+                                  "noise_m: 1.0e-5", "cleanslide");
+    INFO(d["verdict_reason"].asString());
+    CHECK(d["verdict"].asString() == "none");
+}
+
+TEST_CASE("diagnose incline: friction growing with the load (outside the vocabulary) gives unexplained") {
+    if (rasp::test::quickMode()) return;
+    // μ ∝ m^0.15: cohesion can only make light sleds stick more, a friction offset is the same for
+    // every mass.
+    const double m0 = sledMass();
+    incline_truth::Truth T;
+    T.loadExponent = 0.15;
+    T.massRef = m0;
+    std::vector<double> m;
+    for (double f : {0.5, 2.0})
+        for (int k = 0; k < 5; ++k) m.push_back(f * m0);
+    const rasp::Json d = diagnose(kSled, incline_truth::angleCsv(T, m, true, 0.1, 50), "noise_deg: 0.1", "oov");
+    INFO(d["verdict_reason"].asString());
+    CHECK(d["verdict"].asString() == "unexplained");
+}
+
+TEST_CASE("diagnose incline: velocity-strengthening friction (outside the vocabulary) gives unexplained") {
+    if (rasp::test::quickMode()) return;
+    // μ_k(v) = μ_s + c v slows the slide; kinetic friction (μ_k ≤ μ_s) can only speed it up.
+    incline_truth::Truth V;
+    V.velocityStrengthening = 2.0;
+    const rasp::Json e = diagnose(kSled, incline_truth::slideCsv(V, sledMass(), 6, 250, 1e-5, 0.2, 0.4, 0.05, 51),
+                                  "noise_m: 1.0e-5", "oovslide");
+    INFO(e["verdict_reason"].asString());
+    CHECK(e["verdict"].asString() == "unexplained");
+}

@@ -16,9 +16,13 @@
 //  (friction that grows with load), and velocity strengthening μ_k(v) = μ_k + c_v v.
 //  Protocol: the reported angle is θ when the body has slid `slip` (experiment.inclined_plane). After
 //  the onset the slide is integrated with classical RK4 at 1e-5 s (the acceleration is smooth there).
+#include <algorithm>
 #include <cmath>
 #include <functional>
+#include <cstdint>
+#include <cstdio>
 #include <random>
+#include <string>
 #include <vector>
 
 namespace incline_truth {
@@ -59,8 +63,9 @@ struct Trial {
     std::function<double(double)> s;  ///< s(t) [m], t since the tilt start
 };
 
-/// Simulates one trial; the slide is integrated up to tEnd [s] after the tilt start.
-inline Trial simulate(const Truth& T, double m, double tEnd) {
+/// Simulates one trial; the slide is integrated up to tEnd [s] after the tilt start (or only until
+/// the body has slid `slip`, if stopAtOnset).
+inline Trial simulate(const Truth& T, double m, double tEnd, bool stopAtOnset = false) {
     const double w = T.rateDegPerS * kPi / 180.0, th0 = T.startDeg * kPi / 180.0;
     const double load = T.loadExponent != 0 ? std::pow(m / T.massRef, T.loadExponent) : 1.0;
     const double muS = T.muS * load, muK = T.muK * load;
@@ -81,20 +86,34 @@ inline Trial simulate(const Truth& T, double m, double tEnd) {
         }
         t0 = hi;
     }
+    // During the slide the cohesive force (a smooth function of θ) is interpolated from 0.01 s nodes
+    // (its second derivative in t is ~ω² F_c: the interpolation error is < 1e-9 of the load).
+    const double tStop = std::max(tEnd, t0 + 1e-9);
+    std::vector<double> fcNodes;
+    const double dtNode = 0.01;
+    for (double t = t0; t <= tStop + 2 * dtNode; t += dtNode) fcNodes.push_back(cohesionForce(T, m, theta(t)));
+    auto fcAt = [&](double t) {
+        const double u = std::clamp((t - t0) / dtNode, 0.0, double(fcNodes.size() - 1) - 1e-9);
+        const size_t k = size_t(u);
+        return fcNodes[k] + (u - double(k)) * (fcNodes[k + 1] - fcNodes[k]);
+    };
+    auto normalSlide = [&](double t) { return m * T.g * std::cos(theta(t)) + fcAt(t); };
     auto accel = [&](double t, double v) {
-        if (T.rolls) return (5.0 / 7.0) * (drive(t) - T.muR * normal(t)) / m;
-        return (drive(t) - (muK + T.velocityStrengthening * v) * normal(t)) / m;
+        if (T.rolls) return (5.0 / 7.0) * (drive(t) - T.muR * normalSlide(t)) / m;
+        return (drive(t) - (muK + T.velocityStrengthening * v) * normalSlide(t)) / m;
     };
     const double h = 1e-5;
     const int n = int(std::ceil(std::max(0.0, tEnd - t0) / h)) + 2;
-    std::vector<double> ts(static_cast<size_t>(n)), ss(static_cast<size_t>(n));
+    std::vector<double> ts, ss;
+    ts.reserve(static_cast<size_t>(n));
+    ss.reserve(static_cast<size_t>(n));
     double t = t0, s = 0, v = 0;
     Trial out;
     out.startTime = t0;
     out.onsetTime = -1;
     for (int k = 0; k < n; ++k) {
-        ts[size_t(k)] = t;
-        ss[size_t(k)] = s;
+        ts.push_back(t);
+        ss.push_back(s);
         // RK4 on (s, v)
         const double k1v = accel(t, v), k1s = v;
         const double k2v = accel(t + h / 2, v + h / 2 * k1v), k2s = v + h / 2 * k1v;
@@ -106,11 +125,14 @@ inline Trial simulate(const Truth& T, double m, double tEnd) {
             const double a = (T.slip - s) / (sNew - s);
             out.onsetTime = t + a * h;
             out.onsetDeg = theta(out.onsetTime) * 180.0 / kPi;
+            if (stopAtOnset) break;
         }
         s = sNew;
         v = vNew;
         t += h;
     }
+    ts.push_back(t);
+    ss.push_back(s);
     out.s = [ts, ss, t0, h](double tq) {
         if (tq <= t0) return 0.0;
         const double u = (tq - t0) / h;
@@ -123,10 +145,52 @@ inline Trial simulate(const Truth& T, double m, double tEnd) {
 
 /// Just the onset angle [deg] of the protocol (integrates only until the detection).
 inline double onsetAngle(const Truth& T, double m) {
-    // The slide to `slip` takes well under 1 s at these rates; integrate 3 s past the start of motion.
-    Truth t = T;
-    const Trial probe = simulate(t, m, 0);  // finds the start of motion
-    return simulate(t, m, probe.startTime + 3.0).onsetDeg;
+    // The slide to `slip` takes well under 1 s at these rates; allow 3 s past the start of motion.
+    const Trial probe = simulate(T, m, 0);  // finds the start of motion
+    return simulate(T, m, probe.startTime + 3.0, true).onsetDeg;
+}
+
+/// trial,angle_deg[,sled_mass_kg] CSV: one protocol angle per trial with Gaussian noise σ [deg]
+/// (reading error and trial-to-trial scatter). masses: the body mass of each trial [kg].
+inline std::string angleCsv(const Truth& T, const std::vector<double>& masses, bool writeMass, double sigmaDeg,
+                            uint64_t seed) {
+    std::mt19937_64 rng(seed);
+    std::normal_distribution<double> noise(0.0, sigmaDeg);
+    std::string out = writeMass ? "trial,angle_deg,sled_mass_kg\n" : "trial,angle_deg\n";
+    char buf[160];
+    for (size_t i = 0; i < masses.size(); ++i) {
+        const double a = onsetAngle(T, masses[i]) + noise(rng);
+        if (writeMass) std::snprintf(buf, sizeof buf, "%zu,%.5f,%.6e\n", i + 1, a, masses[i]);
+        else std::snprintf(buf, sizeof buf, "%zu,%.5f\n", i + 1, a);
+        out += buf;
+    }
+    return out;
+}
+
+/// trial,t,s CSV: a camera at `fps` tracks the body from `before` s before the onset (slid `slip`) to
+/// `after` s after it; s with Gaussian noise σ [m]; t since the tilt start as the camera clock says,
+/// which is offset from the tilt's by a random N(0, clockJitter) per trial (camera and tilt drive are
+/// not synchronised: the diagnosis fits the offset).
+inline std::string slideCsv(const Truth& T, double mass, int trials, double fps, double sigma, double before,
+                            double after, double clockJitter, uint64_t seed) {
+    std::mt19937_64 rng(seed);
+    std::normal_distribution<double> noise(0.0, sigma), jitter(0.0, clockJitter);
+    std::uniform_real_distribution<double> phase(0.0, 1.0);
+    const Trial probe = simulate(T, mass, 0);
+    const Trial tr = simulate(T, mass, probe.startTime + 3.0 + after);
+    std::string out = "trial,t,s\n";
+    char buf[160];
+    for (int i = 0; i < trials; ++i) {
+        const double offset = jitter(rng);
+        const double t0 = tr.onsetTime - before + phase(rng) / fps;
+        for (int k = 0;; ++k) {
+            const double t = t0 + k / fps;
+            if (t > tr.onsetTime + after) break;
+            std::snprintf(buf, sizeof buf, "%d,%.6f,%.4e\n", i + 1, t + offset, tr.s(t) + noise(rng));
+            out += buf;
+        }
+    }
+    return out;
 }
 
 }  // namespace incline_truth

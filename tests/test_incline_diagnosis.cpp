@@ -280,7 +280,7 @@ TEST_CASE("diagnose incline: a hidden rolling resistance is found from a rolling
     // The scene says 0.05; the truth's is lower (the scene overestimates the resistance). A higher μ_r
     // from one sphere size is ambiguous with cohesion (tan θ = μ_r (1 + F_c/N), and F_c/N changes only
     // as N^{-1/3} with the mass), and the diagnosis says so: unexplained, not a forced name.
-    T.muR = 0.05 - draw(g, 0.005, 0.025);
+    T.muR = 0.05 - draw(g, 0.004, 0.012);  // onset 2.2–2.6°, above the 2° start (below it, it rolls at once)
     const double sigma = draw(g, 0.05, 0.2);
     const double mb = rasp::InclineSimulator(rasp::loadScene(kBall)).sceneMass();
     const rasp::Json d = diagnose(kBall, incline_truth::angleCsv(T, std::vector<double>(10, mb), false, sigma, 34),

@@ -15,7 +15,7 @@ MS=9.42478e-6
 M2=1.884956e-5
 MH=4.71239e-6
 "$B/make_measurement" --incline angles "$D/incline_clean.csv" --seed 61 --masses $MS,$MS,$MS,$MS,$MS,$MS,$MS,$MS,$MS,$MS --noise-deg 0.1
-"$B/make_measurement" --incline angles "$D/incline_friction_offset.csv" --seed 62 --mu-s 0.165 --mu-k 0.165 --masses $MS,$MS,$MS,$MS,$MS,$M2,$M2,$M2,$M2,$M2 --noise-deg 0.1
+"$B/make_measurement" --incline angles "$D/incline_friction_offset.csv" --seed 62 --mu-s 0.165 --mu-k 0.165 --masses $MH,$MH,$MH,$MH,$MH,$MH,$MH,$MH,$MH,$MH,$M2,$M2,$M2,$M2,$M2,$M2,$M2,$M2,$M2,$M2 --noise-deg 0.1
 "$B/make_measurement" --incline angles "$D/incline_cohesion.csv" --seed 63 --cohesion 3e4 --e-star 5.49061e7 --masses $MH,$MH,$MH,$MH,$MH,$M2,$M2,$M2,$M2,$M2 --noise-deg 0.1
 "$B/make_measurement" --incline slide "$D/incline_kinetic_friction.csv" --seed 64 --mu-k 0.14 --masses $MS --trials 6 --fps 250 --noise 1e-5
-"$B/make_measurement" --incline angles "$D/incline_rolling.csv" --seed 65 --rolls 1 --mu-r 0.035 --start-deg 2 --masses 3.14159e-6,3.14159e-6,3.14159e-6,3.14159e-6,3.14159e-6,3.14159e-6,3.14159e-6,3.14159e-6,3.14159e-6,3.14159e-6 --noise-deg 0.1
+"$B/make_measurement" --incline angles "$D/incline_rolling.csv" --seed 66 --rolls 1 --mu-r 0.042 --start-deg 2 --masses 3.14159e-6,3.14159e-6,3.14159e-6,3.14159e-6,3.14159e-6,3.14159e-6,3.14159e-6,3.14159e-6,3.14159e-6,3.14159e-6 --noise-deg 0.1

@@ -5,6 +5,12 @@ diagnosis_tracks.png      measured z(t) of every drop with the baseline and the 
 diagnosis_residuals.png   data − model vs time, baseline and extended (held-out drops marked)
 diagnosis_restitution.png apparent restitution per bounce vs impact speed (from parabolas fitted to the
                           measured flights) with the e(v) laws of the baseline and the restitution candidates
+Kind incline (docs/diagnose.md, Kind incline):
+diagnosis_incline.png     angles: measured angle vs body mass with the baseline and the extended model
+                          (a cohesion shows as an angle that falls with the mass); slide: s(t) of every
+                          trial (on the baseline's clock offset) with both models
+diagnosis_residuals.png   data − model vs 1/(m g) for angles (cohesion adds μ F_c/(m g cos θ) to tan θ),
+                          vs time for the slide (kinetic friction: a residual growing as t² after onset)
 Usage: plot_diagnose.py OUT
 """
 import json
@@ -55,6 +61,70 @@ def apparent_restitution(t, z, r, g):
     return out
 
 
+def plot_incline(d, pd, out_dir, written, verdict, ext):
+    trials = pd["trials"]
+    if not pd["slide"]:
+        m = np.array([tr["mass_kg"] for tr in trials])
+        a = np.array([tr["angle_deg"] for tr in trials])
+        b = np.array([tr["baseline"][0] for tr in trials])
+        e = np.array([tr["extended"][0] for tr in trials])
+        held = np.array([tr["heldout"] for tr in trials])
+        fig, ax = plt.subplots(figsize=FIGSIZE)
+        ax.plot(1e6 * m[~held], a[~held], "o", label="data (fitted)")
+        ax.plot(1e6 * m[held], a[held], "x", label="data (held out)")
+        order = np.argsort(m)
+        ax.plot(1e6 * m[order], b[order], "k-", label="baseline")
+        if ext != "baseline":
+            ax.plot(1e6 * m[order], e[order], "r--", label=ext + " (fitted)")
+        ax.set_xlabel("body mass [mg]")
+        ax.set_ylabel("incipient-motion angle [deg]")
+        ax.set_title("incline angles: data vs baseline vs extended (verdict: %s)" % verdict)
+        ax.legend()
+        save_atomic(fig, out_dir, "diagnosis_incline.png", written)
+        fig, axs = plt.subplots(2, 1, figsize=(FIGSIZE[0], FIGSIZE[1] * 1.3), sharex=True)
+        x = 1.0 / (m * pd["gravity"])
+        axs[0].plot(x, a - b, "o")
+        axs[1].plot(x, a - e, "o")
+        s = d["noise_deg"]
+        for ax_ in axs:
+            ax_.axhspan(-s, s, color="0.85", zorder=0)
+            ax_.set_ylabel("residual [deg]")
+        axs[0].set_title("data − baseline (grey: ±1σ); cohesion: residual ∝ 1/(m g)")
+        axs[1].set_title("data − %s" % ext)
+        axs[1].set_xlabel("1 / (m g) [1/N]")
+        save_atomic(fig, out_dir, "diagnosis_residuals.png", written)
+        return
+    fig, ax = plt.subplots(figsize=FIGSIZE)
+    for k, tr in enumerate(trials):
+        t = np.array(tr["t"]) - tr["time_offset_baseline"]
+        c = "C%d" % (k % 10)
+        ax.plot(t, 1e3 * np.array(tr["s"]), ".", ms=2, color=c, label="data" if k == 0 else None)
+        ax.plot(t, 1e3 * np.array(tr["baseline"]), "k-", lw=0.8, label="baseline" if k == 0 else None)
+        if ext != "baseline":
+            te = np.array(tr["t"]) - tr["time_offset_extended"]
+            ax.plot(te, 1e3 * np.array(tr["extended"]), "r--", lw=0.8, label=ext + " (fitted)" if k == 0 else None)
+    ax.set_xlabel("time since the tilt started (model clock) [s]")
+    ax.set_ylabel("slide s [mm]")
+    ax.set_title("incline slides: data vs baseline vs extended (verdict: %s)" % verdict)
+    ax.legend()
+    save_atomic(fig, out_dir, "diagnosis_incline.png", written)
+    fig, axs = plt.subplots(2, 1, figsize=(FIGSIZE[0], FIGSIZE[1] * 1.3), sharex=True)
+    for tr in trials:
+        t = np.array(tr["t"]) - tr["time_offset_baseline"]
+        s_ = np.array(tr["s"])
+        style = "x" if tr["heldout"] else "."
+        axs[0].plot(t, 1e6 * (s_ - np.array(tr["baseline"])), style, ms=2)
+        axs[1].plot(t, 1e6 * (s_ - np.array(tr["extended"])), style, ms=2)
+    s = 1e6 * d["noise_m"]
+    for ax_ in axs:
+        ax_.axhspan(-s, s, color="0.85", zorder=0)
+        ax_.set_ylabel("residual [µm]")
+    axs[0].set_title("data − baseline (grey: ±1σ); kinetic friction: grows as t² after the onset")
+    axs[1].set_title("data − %s" % ext)
+    axs[1].set_xlabel("time since the tilt started [s]")
+    save_atomic(fig, out_dir, "diagnosis_residuals.png", written)
+
+
 def main(out_dir):
     with open(os.path.join(out_dir, "diagnosis.json")) as f:
         d = json.load(f)
@@ -63,6 +133,11 @@ def main(out_dir):
     written = []
     verdict = d["verdict"]
     ext = d["gain"]["model"]
+    if d["kind"] == "incline":
+        plot_incline(d, pd, out_dir, written, verdict, ext)
+        for w in written:
+            note("wrote " + w)
+        return
     drops = pd["drops"]
 
     fig, ax = plt.subplots(figsize=FIGSIZE)

@@ -13,6 +13,7 @@
 #include "sandbox/diagnose_command.h"
 #include "sandbox/errors.h"
 #include "sandbox/incline_simulator.h"
+#include "sandbox/measurement.h"
 #include "sandbox/scene.h"
 #include "sandbox/simulation.h"
 #include "tests/run_helpers.h"
@@ -355,4 +356,44 @@ TEST_CASE("diagnose incline: velocity-strengthening friction (outside the vocabu
                                   "noise_m: 1.0e-5", "oovslide");
     INFO(e["verdict_reason"].asString());
     CHECK(e["verdict"].asString() == "unexplained");
+}
+
+TEST_CASE("measurement: incline sled_mass_kg column and noise_deg are read and checked") {
+    rasp::Measurement m;
+    m.kind = rasp::Measurement::Kind::Incline;
+    rasp::parseMeasurementCsv("trial,angle_deg,sled_mass_kg\n1,8.75,9.4e-6\n2,8.80,1.9e-5\n", "a.csv", m);
+    REQUIRE(m.angleMass.size() == 2);
+    CHECK(m.angleMass[1] == doctest::Approx(1.9e-5));
+    auto err = [](const std::string& csv) {
+        rasp::Measurement b;
+        b.kind = rasp::Measurement::Kind::Incline;
+        try {
+            rasp::parseMeasurementCsv(csv, "b.csv", b);
+        } catch (const rasp::InputError& e) {
+            return std::string(e.what());
+        }
+        return std::string();
+    };
+    CHECK(err("trial,angle_deg,sled_mass_kg\n1,8.75,9.4\n1,8.7,9400\n").find("b.csv:3 (row 2), column sled_mass_kg") !=
+          std::string::npos);
+    CHECK(err("trial,angle_deg,sled_mass_kg\n1,8.75,9400\n").find("grams?") != std::string::npos);
+    CHECK(err("trial,angle_deg,sled_mass_kg\n1,8.75\n").find("expected 3 fields") != std::string::npos);
+    rasp::test::TempDir dir("incline_noise_deg");
+    std::ofstream(dir / "a.csv") << "trial,angle_deg\n1,8.7\n2,8.8\n";
+    std::ofstream(dir / "m.yaml") << "kind: incline\nscene: " << kSled << "\ndata: a.csv\nnoise_deg: 20\n";
+    std::string e;
+    try {
+        rasp::loadMeasurement(dir / "m.yaml");
+    } catch (const rasp::InputError& x) {
+        e = x.what();
+    }
+    CHECK(e.find("noise_deg") != std::string::npos);
+    std::ofstream(dir / "d.yaml") << "kind: drop_test\nscene: " << kSled << "\ndata: a.csv\nnoise_deg: 0.1\n";
+    e.clear();
+    try {
+        rasp::loadMeasurement(dir / "d.yaml");
+    } catch (const rasp::InputError& x) {
+        e = x.what();
+    }
+    CHECK(e.find("applies to kind incline only") != std::string::npos);
 }

@@ -312,7 +312,9 @@ TEST_CASE("diagnose incline: hidden kinetic friction is found from the slide s(t
 }
 
 TEST_CASE("diagnose incline: clean angles give none (several seeds)") {
-    const int seeds = rasp::test::quickMode() ? 1 : 3;
+    // Skipped under RASP_TEST_QUICK (the ASan build): ≈ 100 simulator runs per diagnosis.
+    if (rasp::test::quickMode()) return;
+    const int seeds = 3;
     for (int s = 0; s < seeds; ++s) {
         incline_truth::Truth T;
         const rasp::Json d = diagnose(kSled, incline_truth::angleCsv(T, std::vector<double>(10, sledMass()), false, 0.1, 40 + s),

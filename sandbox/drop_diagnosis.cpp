@@ -265,15 +265,25 @@ Json diagnoseDropTest(const Measurement& m, const DiagnoseSettings& settings) {
     defs.push_back({"restitution_offset", {"restitution"}, {0.05}, {1.0}, {0.003},
                     [](const std::vector<double>& u) { DropModel d; d.restitution = u[0]; return d; },
                     [](const std::vector<double>& u) { return std::vector<double>{u[0]}; }});
+    // Thornton's law is fitted in decorrelated coordinates: above v_y, e ≈ 1.185 e_0 (v_y/v)^{1/4}, so the
+    // data at impact speeds ≫ v_y fix only the product e_0 v_y^{1/4} and (e_0, v_y) lie in a long curved
+    // valley. u = (e at the training drops' mean first-impact speed v_ref, ln v_y) is nearly axis-aligned:
+    // e_0 = u_0 / e_Th(v_ref; v_y), capped at 1.
+    double vRef = 0;
+    for (size_t i : train) vRef += std::sqrt(2 * std::abs(sim.gravityZ()) * std::max(prob.drop(i).z0Start - sim.radius(), 1e-6));
+    vRef /= double(std::max<size_t>(train.size(), 1));
+    auto thorntonE0 = [vRef](const std::vector<double>& u) {
+        return std::min(1.0, u[0] / thorntonRestitution(vRef, std::exp(u[1])));
+    };
     defs.push_back({"velocity_dependent_restitution", {"restitution", "yield_velocity"},
-                    {0.2, std::log(1e-4)}, {1.0, std::log(3.0)}, {0.005, 0.03},
-                    [](const std::vector<double>& u) {
+                    {0.05, std::log(1e-4)}, {1.0, std::log(3.0)}, {0.003, 0.03},
+                    [thorntonE0](const std::vector<double>& u) {
                         DropModel d;
-                        d.restitution = u[0];
+                        d.restitution = thorntonE0(u);
                         d.yieldVelocity = std::exp(u[1]);
                         return d;
                     },
-                    [](const std::vector<double>& u) { return std::vector<double>{u[0], std::exp(u[1])}; }});
+                    [thorntonE0](const std::vector<double>& u) { return std::vector<double>{thorntonE0(u), std::exp(u[1])}; }});
     defs.push_back({"air_drag", {"drag_coefficient_scale"}, {std::log(0.02)}, {std::log(50.0)}, {0.02},
                     [air](const std::vector<double>& u) {
                         DropModel d;
@@ -295,17 +305,22 @@ Json diagnoseDropTest(const Measurement& m, const DiagnoseSettings& settings) {
         if (c.lo.size() == 1)
             best = minimize1D([&](double u) { return f({u}); }, c.lo[0], c.hi[0], 7, 1e-5 * (c.hi[0] - c.lo[0]));
         else
-            best = minimizeBox(f, c.lo, c.hi, 3, 0.1, 36);
+            best = minimizeBox(f, c.lo, c.hi, 3, 0.05, 40);
         const double dofTrain = nTrain - nuisPerDrop * double(train.size()) - double(c.lo.size());
         const std::vector<double> sigU = curvatureSigmas(f, best, c.step, best.f / dofTrain);
         // Report σ of the parameter: through the derivative of u → value (log axes: value · σ_u).
         const std::vector<double> val = c.params(best.u);
-        std::vector<double> sig(val.size());
-        for (size_t i = 0; i < val.size(); ++i) {
+        // σ of each reported value from the σ of every search coordinate through the Jacobian of u → value
+        // (correlations between the coordinates are neglected: the search coordinates are chosen to be
+        // nearly independent).
+        std::vector<double> sig(val.size(), 0.0);
+        for (size_t j = 0; j < best.u.size(); ++j) {
             std::vector<double> up = best.u;
-            up[i] += 1e-6;
-            sig[i] = std::abs((c.params(up)[i] - val[i]) / 1e-6) * sigU[i];
+            up[j] += 1e-6;
+            const std::vector<double> vj = c.params(up);
+            for (size_t i = 0; i < val.size(); ++i) sig[i] += std::pow((vj[i] - val[i]) / 1e-6 * sigU[j], 2);
         }
+        for (double& x : sig) x = std::sqrt(x);
         prob.sim().setModel(c.model(best.u));
         const auto fitsTest = prob.fitAll(test);
         CandidateScore sc;
@@ -324,6 +339,14 @@ Json diagnoseDropTest(const Measurement& m, const DiagnoseSettings& settings) {
         j["cause"] = c.cause;
         Json p = Json::object(), ps = Json::object();
         for (size_t i = 0; i < val.size(); ++i) { p[c.names[i]] = val[i]; ps[c.names[i]] = sig[i]; }
+        if (c.cause == "velocity_dependent_restitution") {
+            // The combination the data fix best (see the search coordinates above): e at v_ref.
+            // (u_0 itself when e_0 is below its cap of 1; the realised value in any case)
+            const double eRef = val[0] * thorntonRestitution(vRef, val[1]);
+            p["restitution_at_reference_speed"] = eRef;
+            ps["restitution_at_reference_speed"] = val[0] < 1.0 ? sigU[0] : std::nan("");
+            p["reference_speed"] = vRef;
+        }
         if (c.cause == "air_drag") {
             p["fluid_density"] = air.density;
             p["fluid_viscosity"] = air.viscosity;

@@ -18,6 +18,7 @@ constexpr double kFlightStep = 2e-4;  ///< largest step in free flight [s] (see 
 constexpr double kEntryPhase = 0.5;   ///< a contact starts half a contact step after the last flight step
 constexpr long long kRestSteps = 2000;  ///< sustained contact [steps] ...
 constexpr double kRestSpeed = 1e-3;     ///< ... slower than this [m/s]: at rest
+constexpr double kRestApex = 1e-6;      ///< bounces lower than this [m] are rest (see the header)
 }
 
 DropSimulator::DropSimulator(const Scene& baseline) : scene_(baseline) {
@@ -149,8 +150,19 @@ DropTrajectory DropSimulator::run(double x0, double z0, const std::vector<double
         const bool nowContact = !w.toolContacts[0].empty();
         if (nowContact && !inContact) {
             const Vec3 n = w.toolContacts[0][0].normal;
-            out.impactSpeeds.push_back(std::max(0.0, -vBefore.dot(n)));
+            const double vImp = std::max(0.0, -vBefore.dot(n));
+            out.impactSpeeds.push_back(vImp);
             if (out.impactSpeeds.size() == 1) out.firstImpactTime = tPrev;
+            // A bounce that could rise less than kRestApex above the plate (v² / 2g) is not resolved:
+            // the particle stays within kRestApex of where it touched, and is taken to be at rest there.
+            const double gN = std::abs(w.gravity.dot(n));
+            if (gN > 0 && vImp * vImp < 2 * gN * kRestApex) {
+                for (; k < times.size(); ++k) {
+                    out.x[k] = w.x[0].x();
+                    out.z[k] = w.x[0].z();
+                }
+                break;
+            }
         }
         inContact = nowContact;
         contactSteps = nowContact ? contactSteps + 1 : 0;

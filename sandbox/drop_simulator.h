@@ -8,11 +8,11 @@
 // needs hundreds of drops. In free flight, far from every tool, the forces are gravity (constant) and
 // drag (smooth in v), and velocity Verlet is exact for a constant force, so the time step may grow
 // there: the driver steps with h ≤ h_flight and lands exactly on the sample times and half a contact step of travel before the plate, so that
-// every contact starts at the same phase of a step. Contacts are stepped at the scene's dt / 8: the
-// DEM's realised restitution converges to its input only to first order in dt (the δ^{1/4} dashpot
-// is not smooth at first touch): at the scene's dt (≈ 100 steps per contact) e = 0.65 comes out as
-// 0.6492, at dt/8 as 0.6499 — a tracker at 2000 fps resolves 1e-4 in e. The remaining error is
-// estimated by the diagnosis (a second run at dt/16) and added to the noise.
+// every contact starts at the same phase of a step. Contacts are stepped at the scene's dt / 4 (the
+// default of setContactRefine): the DEM's realised restitution converges to its input only to first
+// order in dt (the δ^{1/4} dashpot is not smooth at first touch): at the scene's dt (≈ 100 steps per
+// contact) e = 0.65 comes out as 0.6492, at dt/4 as 0.6498 — a tracker at 2000 fps resolves 1e-4 in e.
+// The remaining error is estimated by the diagnosis (a second run at dt/8) and added to the noise.
 // h_flight = 2e-4 s: with drag (a velocity-dependent force, for which Verlet is first order) the
 // position error against an RK4 reference at 1e-6 s is 1.0 µm over a 0.1 s fall
 // (tests/test_diagnose.cpp), 5 % of a tracker's noise. The scene must therefore have one free
@@ -21,6 +21,10 @@
 // span; resolving that resting contact at the scene's dt would cost millions of steps, so a particle
 // in sustained contact (2000 steps, ≈ 25 contact durations) and slower than 1 mm/s is taken to be at
 // rest and keeps its position for the remaining samples (on a static plane nothing else can happen).
+// Likewise a particle that touches the plate too slowly to rise more than 1 µm again (v² / 2g < 1 µm)
+// is at rest where it touched: the simulator resolves positions to 1 µm (5 % of a typical tracker's
+// noise), and a restitution that rises towards 1 at low speed (Thornton's law below v_y) would
+// otherwise make an endless sequence of ever smaller bounces cost millions of contact steps.
 #include <memory>
 #include <optional>
 #include <vector>

@@ -137,13 +137,16 @@ void requireGain(const rasp::Json& d) {
     CHECK(d["gain"]["ci95"][0].asDouble() > 0);
 }
 
+/// Hidden-effect trials per test: each draws a new magnitude and noise (1 in the sanitizer build).
+int trials() { return rasp::test::quickMode() ? 1 : 3; }
+
 /// Seeded random magnitude in [lo, hi].
 double draw(std::mt19937_64& g, double lo, double hi) { return lo + (hi - lo) * (double(g() >> 11) / 9007199254740992.0); }
 
 }  // namespace
 
 TEST_CASE("diagnose drop_test: clean data give none (several seeds)") {
-    const int seeds = rasp::test::quickMode() ? 1 : 2;
+    const int seeds = rasp::test::quickMode() ? 1 : 5;
     for (int s = 0; s < seeds; ++s) {
         rasp::truth::DropTruth p;  // e = 0.65 as in the scene, vacuum
         const rasp::Json d = diagnoseTruth(p, 100 + s, "clean");
@@ -152,52 +155,69 @@ TEST_CASE("diagnose drop_test: clean data give none (several seeds)") {
     }
 }
 
-TEST_CASE("diagnose drop_test: hidden restitution offset is found and recalibrated") {
+// Under RASP_TEST_QUICK (the sanitizer build, ≈ 40× slower) one clean diagnosis covers the code path
+// (every candidate is fitted there); the hidden-effect cases run in the Release pass.
+TEST_CASE("diagnose drop_test: hidden restitution offset is found and recalibrated" *
+          doctest::skip(rasp::test::quickMode())) {
     std::mt19937_64 g(7);
-    rasp::truth::DropTruth p;
-    p.restitution = draw(g, 0.5, 0.6);  // the scene says 0.65
-    const rasp::Json d = diagnoseTruth(p, 11, "offset");
-    INFO(d["verdict_reason"].asString());
-    CHECK(d["verdict"].asString() == "restitution_offset");
-    // recovered within 0.003 (the DEM realises its input e to ≈ 2e-4 at the diagnosis' contact step)
-    CHECK(candidate(d, "restitution_offset")["parameters"]["restitution"].asDouble() ==
-          doctest::Approx(p.restitution).epsilon(0.005));
-    requireGain(d);
+    for (int trial = 0; trial < trials(); ++trial) {
+        rasp::truth::DropTruth p;
+        p.restitution = draw(g, 0.5, 0.6);  // the scene says 0.65
+        const rasp::Json d = diagnoseTruth(p, 11 + 100 * trial, "offset");
+        INFO("trial " << trial << ": " << d["verdict_reason"].asString());
+        CHECK(d["verdict"].asString() == "restitution_offset");
+        // recovered within 0.003 (the DEM realises its input e to ≈ 2e-4 at the diagnosis' contact step)
+        CHECK(candidate(d, "restitution_offset")["parameters"]["restitution"].asDouble() ==
+              doctest::Approx(p.restitution).epsilon(0.005));
+        requireGain(d);
+    }
 }
 
-TEST_CASE("diagnose drop_test: hidden air drag is found and its scale recovered") {
+TEST_CASE("diagnose drop_test: hidden air drag is found and its scale recovered" *
+          doctest::skip(rasp::test::quickMode())) {
     std::mt19937_64 g(8);
-    rasp::truth::DropTruth p;
-    p.fluidDensity = draw(g, 0.9, 1.3);  // air between 1500 m altitude and a cold day
-    const rasp::Json d = diagnoseTruth(p, 12, "drag");
-    INFO(d["verdict_reason"].asString());
-    CHECK(d["verdict"].asString() == "air_drag");
-    // the fitted C_d scale times the assumed air density recovers the truth's ρ_f within 10 %
-    CHECK(candidate(d, "air_drag")["parameters"]["drag_coefficient_scale"].asDouble() * 1.204 ==
-          doctest::Approx(p.fluidDensity).epsilon(0.10));
-    requireGain(d);
+    for (int trial = 0; trial < trials(); ++trial) {
+        rasp::truth::DropTruth p;
+        p.fluidDensity = draw(g, 0.9, 1.3);  // air between 1500 m altitude and a cold day
+        const rasp::Json d = diagnoseTruth(p, 12 + 100 * trial, "drag");
+        INFO("trial " << trial << ": " << d["verdict_reason"].asString());
+        CHECK(d["verdict"].asString() == "air_drag");
+        // the fitted C_d scale times the assumed air density recovers the truth's ρ_f within 10 %
+        CHECK(candidate(d, "air_drag")["parameters"]["drag_coefficient_scale"].asDouble() * 1.204 ==
+              doctest::Approx(p.fluidDensity).epsilon(0.10));
+        requireGain(d);
+    }
 }
 
-TEST_CASE("diagnose drop_test: hidden velocity-dependent restitution is found") {
-    if (rasp::test::quickMode()) return;
+TEST_CASE("diagnose drop_test: hidden velocity-dependent restitution is found" * doctest::skip(rasp::test::quickMode())) {
     std::mt19937_64 g(9);
-    rasp::truth::DropTruth p;
-    p.restitution = draw(g, 0.9, 0.98);
-    p.yieldVelocity = std::exp(draw(g, std::log(0.005), std::log(0.03)));
-    const rasp::Json d = diagnoseTruth(p, 13, "vdr");
-    INFO(d["verdict_reason"].asString());
-    CHECK(d["verdict"].asString() == "velocity_dependent_restitution");
-    const rasp::Json& c = candidate(d, "velocity_dependent_restitution");
-    CHECK(c["parameters"]["yield_velocity"].asDouble() == doctest::Approx(p.yieldVelocity).epsilon(0.25));
-    requireGain(d);
+    for (int trial = 0; trial < trials(); ++trial) {
+        rasp::truth::DropTruth p;
+        p.restitution = draw(g, 0.9, 0.98);
+        p.yieldVelocity = std::exp(draw(g, std::log(0.005), std::log(0.03)));
+        const rasp::Json d = diagnoseTruth(p, 13 + 100 * trial, "vdr");
+        INFO("trial " << trial << ": " << d["verdict_reason"].asString());
+        CHECK(d["verdict"].asString() == "velocity_dependent_restitution");
+        const rasp::Json& c = candidate(d, "velocity_dependent_restitution");
+        CHECK(c["parameters"]["yield_velocity"].asDouble() == doctest::Approx(p.yieldVelocity).epsilon(0.25));
+        // The best-determined combination, e at the reference impact speed, within 0.01 of the truth's
+        // e_0 e_Th(v_ref) (Thornton 1997 eq. 41, evaluated here independently of the fit's coordinates).
+        const double vRef = c["parameters"]["reference_speed"].asDouble();
+        CHECK(c["parameters"]["restitution_at_reference_speed"].asDouble() ==
+              doctest::Approx(p.restitution * rasp::thorntonRestitution(vRef, p.yieldVelocity)).epsilon(0.01));
+        requireGain(d);
+    }
 }
 
-TEST_CASE("diagnose drop_test: an effect outside the vocabulary gives unexplained") {
+TEST_CASE("diagnose drop_test: an effect outside the vocabulary gives unexplained" *
+          doctest::skip(rasp::test::quickMode())) {
     // A constant sideways acceleration (e.g. a tilted camera or an air current): no candidate moves x.
     std::mt19937_64 g(10);
-    rasp::truth::DropTruth p;
-    p.extraAx = draw(g, 0.05, 0.2);
-    const rasp::Json d = diagnoseTruth(p, 14, "sideways");
-    INFO(d["verdict_reason"].asString());
-    CHECK(d["verdict"].asString() == "unexplained");
+    for (int trial = 0; trial < trials(); ++trial) {
+        rasp::truth::DropTruth p;
+        p.extraAx = draw(g, 0.05, 0.2);
+        const rasp::Json d = diagnoseTruth(p, 14 + 100 * trial, "sideways");
+        INFO("trial " << trial << ": " << d["verdict_reason"].asString());
+        CHECK(d["verdict"].asString() == "unexplained");
+    }
 }

@@ -10,9 +10,11 @@
 
 #include "contact_models/restitution_calibration.h"
 #include "contact_models/restitution_law.h"
+#include "sandbox/atomic_file.h"
 #include "sandbox/diagnose_command.h"
 #include "sandbox/drop_simulator.h"
 #include "sandbox/fluid_drag.h"
+#include "sandbox/json_writer.h"
 #include "sandbox/model_selection.h"
 #include "sandbox/scene.h"
 #include "tests/run_helpers.h"
@@ -220,4 +222,41 @@ TEST_CASE("diagnose drop_test: an effect outside the vocabulary gives unexplaine
         INFO("trial " << trial << ": " << d["verdict_reason"].asString());
         CHECK(d["verdict"].asString() == "unexplained");
     }
+}
+
+TEST_CASE("diagnose command writes diagnosis.json with the documented fields, diagnosis.md and the plots") {
+    // The shipped clean example (scenes/measurements/drop_clean.yaml) through the command's file output.
+    rasp::test::TempDir dir("diagnose_out");
+    rasp::DiagnoseOptions o;
+    o.measurementPath = std::string(RASP_SOURCE_DIR) + "/scenes/measurements/drop_clean.yaml";
+    o.outDir = dir / "out";
+    o.quiet = true;
+    o.resamples = 200;
+    o.plots = !rasp::test::quickMode();  // matplotlib under the sanitizer build only slows it down
+    const rasp::Json ret = rasp::runDiagnosis(o);
+    const rasp::Json d = rasp::Json::parseFile(dir / "out/diagnosis.json");
+    CHECK(d["kind"].asString() == "drop_test");
+    CHECK(d["verdict"].asString() == ret["verdict"].asString());
+    CHECK(d["baseline"]["rmse"].asDouble() > 0);
+    CHECK(d["baseline"]["chi2_per_dof"].asDouble() > 0);
+    REQUIRE(d["candidates"].asArray().size() == 3);
+    for (const rasp::Json& c : d["candidates"].asArray()) {
+        CHECK(!c["cause"].asString().empty());
+        CHECK(c["parameters"].asObject().size() >= 1);
+        CHECK(c["uncertainty_1sigma"].asObject().size() >= 1);
+        CHECK(c["heldout_rmse"].asDouble() > 0);
+        CHECK(std::isfinite(c["bic"].asDouble()));
+    }
+    for (const char* k : {"heldout_rmse_baseline", "heldout_rmse_extended", "reduction"})
+        CHECK(std::isfinite(d["gain"][k].asDouble()));
+    CHECK(d["gain"]["ci95"].asArray().size() == 2);
+    const std::string md = rasp::readWholeFile(dir / "out/diagnosis.md");
+    CHECK(md.find("**Verdict: `none`**") != std::string::npos);
+    if (o.plots)
+        for (const char* png : {"diagnosis_tracks.png", "diagnosis_residuals.png", "diagnosis_restitution.png"}) {
+            INFO(png);
+            const std::string bytes = rasp::readWholeFile(dir / (std::string("out/") + png));
+            REQUIRE(bytes.size() > 8);
+            CHECK(bytes.compare(0, 8, "\x89PNG\r\n\x1a\n") == 0);
+        }
 }

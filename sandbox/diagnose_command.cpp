@@ -7,6 +7,7 @@
 #include "sandbox/atomic_file.h"
 #include "sandbox/drop_diagnosis.h"
 #include "sandbox/errors.h"
+#include "sandbox/flow_diagnosis.h"
 #include "sandbox/measurement.h"
 #include "sandbox/run_command.h"
 
@@ -36,7 +37,15 @@ std::string markdown(const Json& d) {
       << fmt(b["chi2_per_dof"].asDouble(), "%.3f") << " over " << fmt(b["dof"].asDouble(), "%.0f")
       << " degrees of freedom (consistent with the noise if χ² ≤ " << fmt(b["chi2_quantile_0999"].asDouble(), "%.1f")
       << ", the 0.999 quantile).\n\n";
-    o << "Fitted on drops " << d["split"]["train"].dump(0) << ", judged on held-out drops "
+    const bool flow = d["kind"].asString() == "flow_tracks";
+    const char* series = flow ? "tracks" : "drops";
+    if (flow)
+        o << "Particle: radius " << fmt(d["particle"]["radius"].asDouble() * 1e3, "%.4g") << " mm, "
+          << d["particle"]["material"].asString() << ", mass " << fmt(d["particle"]["mass"].asDouble(), "%.4g")
+          << " kg; measured: " << d["measured_coordinates"].asString() << ". Per track its start position and "
+          << "velocity are fitted for every model (" << fmt(b["nuisance_parameters_per_track"].asDouble(), "%.0f")
+          << " numbers, counted in the degrees of freedom).\n\n";
+    o << "Fitted on " << series << " " << d["split"]["train"].dump(0) << ", judged on held-out " << series << " "
       << d["split"]["heldout"].dump(0) << ".\n\n";
     o << "| cause | parameters (± 1σ) | training χ²/dof | ΔBIC vs baseline | held-out rmse [µm] | held-out χ²/dof |\n";
     o << "|---|---|---|---|---|---|\n";
@@ -59,8 +68,11 @@ std::string markdown(const Json& d) {
       << " … " << fmt(100 * g["ci95"][1].asDouble(), "%.1f") << " %, " << g["bootstrap"].asString() << ").\n\n";
     o << "Rules and equations: docs/diagnose.md. Wall time " << fmt(d["wall_time_s"].asDouble(), "%.1f") << " s on "
       << d["threads"].asInt() << " threads.\n\n";
-    o << "![data vs models](diagnosis_tracks.png)\n\n![residuals](diagnosis_residuals.png)\n\n"
-      << "![restitution vs impact speed](diagnosis_restitution.png)\n";
+    o << "![data vs models](diagnosis_tracks.png)\n\n![residuals](diagnosis_residuals.png)\n\n";
+    if (flow)
+        o << "![deceleration along the velocity vs speed squared](diagnosis_deceleration.png)\n";
+    else
+        o << "![restitution vs impact speed](diagnosis_restitution.png)\n";
     return o.str();
 }
 
@@ -75,11 +87,11 @@ Json runDiagnosis(const DiagnoseOptions& opt) {
     Json d;
     switch (m.kind) {
         case Measurement::Kind::DropTest: d = diagnoseDropTest(m, s); break;
+        case Measurement::Kind::FlowTracks: d = diagnoseFlowTracks(m, s); break;
         case Measurement::Kind::Incline:
-        case Measurement::Kind::FlowTracks:
             throw InputError(opt.measurementPath + ": kind " + measurementKindName(m.kind) +
                              " is read and validated, but its diagnosis is not implemented yet (docs/diagnose.md); "
-                             "implemented: drop_test");
+                             "implemented: drop_test, flow_tracks");
     }
     Json plotData = d["plot_data"];
     Json& obj = d;

@@ -5,6 +5,11 @@ diagnosis_tracks.png      measured z(t) of every drop with the baseline and the 
 diagnosis_residuals.png   data − model vs time, baseline and extended (held-out drops marked)
 diagnosis_restitution.png apparent restitution per bounce vs impact speed (from parabolas fitted to the
                           measured flights) with the e(v) laws of the baseline and the restitution candidates
+Kind flow_tracks:
+diagnosis_tracks.png        measured flight paths (the two first measured axes) with both models
+diagnosis_residuals.png     data − model vs time since the track's first sample, baseline and extended
+diagnosis_deceleration.png  deceleration along the velocity after removing gravity, per track (a quadratic
+                            fit per coordinate, at the track's middle) vs speed², with the drag of both models
 Usage: plot_diagnose.py OUT
 """
 import json
@@ -55,12 +60,92 @@ def apparent_restitution(t, z, r, g):
     return out
 
 
+def flow_plots(d, pd, out_dir, written):
+    verdict = d["verdict"]
+    ext = d["gain"]["model"]
+    tracks = pd["tracks"]
+    names = pd["axis_names"]
+    ia, ib = 0, len(names) - 1  # horizontal and vertical (x, z or in-plane horizontal, up)
+
+    fig, ax = plt.subplots(figsize=FIGSIZE)
+    for k, tr in enumerate(tracks):
+        q, qb, qe = tr["q"], tr["q_baseline"], tr["q_extended"]
+        ax.plot(1e3 * np.array(q[ia]), 1e3 * np.array(q[ib]), ".", ms=2, color="C%d" % (k % 10),
+                label="data" if k == 0 else None)
+        ax.plot(1e3 * np.array(qb[ia]), 1e3 * np.array(qb[ib]), "-", lw=0.6, color="k",
+                label="baseline" if k == 0 else None)
+        if ext != "baseline":
+            ax.plot(1e3 * np.array(qe[ia]), 1e3 * np.array(qe[ib]), "--", lw=0.6, color="r",
+                    label=ext + " (fitted)" if k == 0 else None)
+    ax.set_xlabel("%s [mm]" % names[ia])
+    ax.set_ylabel("%s [mm]" % names[ib])
+    ax.set_aspect("equal", adjustable="datalim")
+    ax.set_title("flight tracks: data vs baseline vs extended model (verdict: %s)" % verdict)
+    ax.legend()
+    save_atomic(fig, out_dir, "diagnosis_tracks.png", written)
+
+    fig, axs = plt.subplots(2, 1, figsize=(FIGSIZE[0], FIGSIZE[1] * 1.3), sharex=True)
+    for k, tr in enumerate(tracks):
+        t = np.array(tr["t"]) - tr["t"][0]
+        style = "x" if tr["heldout"] else "."
+        for a in range(len(names)):
+            q = np.array(tr["q"][a])
+            axs[0].plot(1e3 * t, 1e6 * (q - np.array(tr["q_baseline"][a])), style, ms=2, color="C%d" % a,
+                        label=names[a] if k == 0 else None)
+            axs[1].plot(1e3 * t, 1e6 * (q - np.array(tr["q_extended"][a])), style, ms=2, color="C%d" % a)
+    s = 1e6 * d["noise_m"]
+    for a in axs:
+        a.axhspan(-s, s, color="0.85", zorder=0)
+        a.set_ylabel("residual [µm]")
+    axs[0].set_title("data − baseline (grey: ±1σ noise; x: held-out tracks)")
+    axs[1].set_title("data − %s" % ext)
+    axs[1].set_xlabel("time since the track's first sample [ms]")
+    axs[0].legend(fontsize=7)
+    save_atomic(fig, out_dir, "diagnosis_residuals.png", written)
+
+    fig, ax = plt.subplots(figsize=FIGSIZE)
+    g = np.array(pd["gravity_along_axes"])
+    pts = []
+    for tr in tracks:
+        t = np.array(tr["t"]) - tr["t"][0]
+        if len(t) < 6:
+            continue
+        tm = 0.5 * t[-1]
+        v, acc = [], []
+        for a in range(len(names)):
+            c = np.polyfit(t - tm, np.array(tr["q"][a]), 2)
+            v.append(c[1])
+            acc.append(2 * c[0])
+        v, acc = np.array(v), np.array(acc)
+        sp = np.linalg.norm(v)
+        if sp > 0:
+            pts.append((sp * sp, -np.dot(acc - g, v) / sp))
+    if pts:
+        x, y = zip(*pts)
+        ax.plot(x, y, "o", ms=3, label="data (quadratic fit per track)")
+    vs = np.array(pd["curve_speeds"])
+    ax.plot(vs ** 2, pd["deceleration_baseline"], "-", color="k", label="baseline")
+    if ext != "baseline":
+        ax.plot(vs ** 2, pd["deceleration_extended"], "--", color="r", label=ext + " (fitted)")
+    ax.axhline(0, color="0.6", lw=0.5)
+    ax.set_xlabel("speed² [m²/s²]")
+    ax.set_ylabel("deceleration along v, gravity removed [m/s²]")
+    ax.set_title("deceleration vs speed² (drag: rising, ≈ linear at high Re)")
+    ax.legend()
+    save_atomic(fig, out_dir, "diagnosis_deceleration.png", written)
+
+
 def main(out_dir):
     with open(os.path.join(out_dir, "diagnosis.json")) as f:
         d = json.load(f)
     with open(os.path.join(out_dir, "diagnosis_plot_data.json")) as f:
         pd = json.load(f)
     written = []
+    if d["kind"] == "flow_tracks":
+        flow_plots(d, pd, out_dir, written)
+        for w in written:
+            note("wrote " + w)
+        return
     verdict = d["verdict"]
     ext = d["gain"]["model"]
     drops = pd["drops"]

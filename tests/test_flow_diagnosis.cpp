@@ -1,0 +1,276 @@
+// sandbox diagnose, kind flow_tracks: the flight simulator against an independent RK4 truth
+// (tools/flight_truth.h), and end-to-end hidden-effect tests: drag hidden in synthetic tracks at a
+// seeded random scale must be named and its scale recovered, clean tracks must give `none`, a force
+// outside the vocabulary `unexplained`. The tracker loop (render → track → diagnose) is at the end.
+#include <doctest/doctest.h>
+
+#include <chrono>
+#include <cmath>
+#include <fstream>
+#include <random>
+
+#include "sandbox/diagnose_command.h"
+#include "sandbox/errors.h"
+#include "sandbox/flight_simulator.h"
+#include "sandbox/flow_diagnosis.h"
+#include "sandbox/measurement.h"
+#include "sandbox/scene.h"
+#include "sandbox/track_command.h"
+#include "tests/run_helpers.h"
+#include "tests/temp_dir.h"
+#include "tools/flight_truth.h"
+
+namespace {
+
+const std::string kFlowScene = std::string(RASP_SOURCE_DIR) + "/scenes/measurements/flow_launch.yaml";
+const std::string kFlowAirScene = std::string(RASP_SOURCE_DIR) + "/scenes/measurements/flow_launch_air.yaml";
+
+/// Writes a measurement (YAML + CSV from the truth) and runs the diagnosis on it.
+rasp::Json diagnoseFlowTruth(const rasp::truth::FlightTruth& p, const rasp::truth::FlowCamera& cam, uint64_t seed,
+                             const std::string& tag, bool statedNoise = true) {
+    rasp::test::TempDir dir("flowdiag_" + tag);
+    std::ofstream(dir / "tracks.csv") << rasp::truth::flowCsv(p, cam, seed);
+    std::ofstream y(dir / "m.yaml");
+    y << "kind: flow_tracks\nscene: " << kFlowScene << "\ndata: tracks.csv\n";
+    if (statedNoise) y << "noise_m: " << cam.noise << "\n";
+    y.close();
+    rasp::DiagnoseOptions o;
+    o.measurementPath = dir / "m.yaml";
+    o.quiet = true;
+    o.resamples = 500;
+    return rasp::runDiagnosis(o);
+}
+
+/// The default synthetic flow: 40 tracks of 5–40 frames at 2000 fps, σ = 20 µm (a tracker at ~0.1 mm
+/// per pixel and 0.2 px centroid error), fewer under RASP_TEST_QUICK.
+rasp::truth::FlowCamera flowCamera() {
+    rasp::truth::FlowCamera c;
+    c.tracks = rasp::test::quickMode() ? 16 : 40;
+    return c;
+}
+
+double draw(std::mt19937_64& g, double lo, double hi) { return lo + (hi - lo) * (double(g() >> 11) / 9007199254740992.0); }
+
+}  // namespace
+
+TEST_CASE("flight simulator: batch flights match an independent RK4 truth with strong drag, any grouping") {
+    rasp::FlightSimulator sim(rasp::loadScene(kFlowScene));
+    CHECK(sim.radius() == doctest::Approx(2.5e-4));
+    sim.setFluid(rasp::FluidDef{1.204, 1.81e-5, 1.0});
+    rasp::truth::FlightTruth p;  // 0.5 mm ice, as in the scene
+    p.fluidDensity = 1.204;
+    std::vector<rasp::FlightStart> starts;
+    std::vector<std::vector<double>> times;
+    const double v0s[4][3] = {{4, 0, 0}, {1, 0, 2}, {2.5, 0.5, -1}, {0.3, 0, 0.1}};
+    for (int i = 0; i < 4; ++i) {
+        rasp::FlightStart s;
+        s.x0 = rasp::Vec3(0.01 * i, -0.002, 0.003);
+        s.v0 = rasp::Vec3(v0s[i][0], v0s[i][1], v0s[i][2]);
+        starts.push_back(s);
+        std::vector<double> t;
+        for (int k = 0; k < 20 + 20 * (i % 2); ++k) t.push_back(k / 1000.0 + (i == 2 ? 3.3e-5 : 0.0));  // off-step times too
+        times.push_back(t);
+    }
+    std::vector<const std::vector<double>*> tp;
+    for (auto& t : times) tp.push_back(&t);
+    const auto one = sim.run(starts, tp, 1);
+    const auto two = sim.run(starts, tp, 2);
+    double worst = 0, dragEffect = 0;
+    for (int i = 0; i < 4; ++i) {
+        const double x0[3] = {starts[i].x0.x(), starts[i].x0.y(), starts[i].x0.z()};
+        const auto tr = rasp::truth::flightAt(p, x0, v0s[i], times[size_t(i)]);
+        for (size_t k = 0; k < tr.size(); ++k) {
+            const rasp::Vec3 truth(tr[k].x[0], tr[k].x[1], tr[k].x[2]);
+            worst = std::max(worst, (one[size_t(i)][k] - truth).norm());
+            // bit-identical whatever the batch is split into
+            CHECK(one[size_t(i)][k] == two[size_t(i)][k]);
+            const double t = times[size_t(i)][k];
+            const rasp::Vec3 vac = starts[i].x0 + starts[i].v0 * t + 0.5 * rasp::Vec3(0, 0, -9.81) * t * t;
+            dragEffect = std::max(dragEffect, (truth - vac).norm());
+        }
+    }
+    // Tolerance 2 µm (10 % of the 20 µm tracker noise of the tests below): the step loop is first order in
+    // h for a velocity-dependent force (flight_simulator.h); measured 1.0 µm at h = 1e-5 s over 40 ms.
+    // The drag moves these spheres by millimetres, so the check is not vacuous.
+    CHECK(worst < 2e-6);
+    CHECK(dragEffect > 1e-3);
+    MESSAGE("flight simulator vs RK4: worst " << worst * 1e6 << " um; drag displacement " << dragEffect * 1e3 << " mm");
+    // In vacuum Verlet is exact for gravity: to round-off.
+    sim.setFluid(std::nullopt);
+    const auto vac = sim.run(starts, tp, 1);
+    double worstVac = 0;
+    for (int i = 0; i < 4; ++i)
+        for (size_t k = 0; k < times[size_t(i)].size(); ++k) {
+            const double t = times[size_t(i)][k];
+            const rasp::Vec3 exact = starts[i].x0 + starts[i].v0 * t + 0.5 * rasp::Vec3(0, 0, -9.81) * t * t;
+            worstVac = std::max(worstVac, (vac[size_t(i)][k] - exact).norm());
+        }
+    CHECK(worstVac < 1e-10);
+}
+
+TEST_CASE("flight simulator: a scene with two particle kinds is ambiguous") {
+    const std::string text = rasp::test::slurp(kFlowScene);
+    std::string two = text;
+    const std::string first = "{position: [-0.021, 0, 0.0017], velocity: [1.571, 0, 0.684], radius: 2.5e-4}";
+    const size_t at = two.find(first);
+    REQUIRE(at != std::string::npos);
+    two.replace(at, first.size(), "{position: [-0.021, 0, 0.0017], velocity: [1.571, 0, 0.684], radius: 4.0e-4}");
+    const rasp::Scene s = rasp::parseSceneString(two, kFlowScene);
+    try {
+        rasp::FlightSimulator sim(s);
+        FAIL("no error for two radii");
+    } catch (const rasp::InputError& e) {
+        const std::string msg = e.what();
+        CHECK(msg.find("one particle kind") != std::string::npos);
+        CHECK(msg.find("0.00025 to 0.0004") != std::string::npos);
+    }
+}
+
+TEST_CASE("diagnose flow_tracks: noise estimate from third differences") {
+    // Noise of a known σ on smooth flights (drag included): the estimate is within 10 % of it (≈ 1 000
+    // third differences, a robust spread's relative error ≈ 1.7/sqrt(n) ≈ 5 %).
+    rasp::truth::FlightTruth p;
+    p.fluidDensity = 1.204;
+    rasp::truth::FlowCamera cam;
+    cam.tracks = 30;
+    cam.noise = 1.5e-5;
+    rasp::Measurement m;
+    m.kind = rasp::Measurement::Kind::FlowTracks;
+    rasp::parseMeasurementCsv(rasp::truth::flowCsv(p, cam, 3), "synthetic.csv", m);
+    CHECK(rasp::estimateNoiseFromThirdDifferences(m) == doctest::Approx(1.5e-5).epsilon(0.10));
+}
+
+TEST_CASE("diagnose flow_tracks: clean tracks give none (several seeds)") {
+    const int seeds = rasp::test::quickMode() ? 1 : 3;
+    for (int s = 0; s < seeds; ++s) {
+        rasp::truth::FlightTruth p;  // vacuum, as the scene
+        const auto t0 = std::chrono::steady_clock::now();
+        const rasp::Json d = diagnoseFlowTruth(p, flowCamera(), 200 + uint64_t(s), "clean", s != 1);
+        INFO("seed " << s << ": " << d["verdict_reason"].asString());
+        CHECK(d["verdict"].asString() == "none");
+        MESSAGE("clean seed " << s << ": chi2/dof " << d["baseline"]["chi2_per_dof"].asDouble() << ", "
+                              << std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count() << " s");
+    }
+}
+
+TEST_CASE("diagnose flow_tracks: hidden air drag is found and its C_d scale recovered") {
+    std::mt19937_64 g(21);
+    rasp::truth::FlightTruth p;
+    p.fluidDensity = 1.204;               // the candidate's still air
+    p.dragScale = draw(g, 0.5, 2.0);      // a drag coefficient off the correlation by up to 2× (shape, roughness)
+    const rasp::Json d = diagnoseFlowTruth(p, flowCamera(), 31, "drag");
+    INFO(d["verdict_reason"].asString());
+    CHECK(d["verdict"].asString() == "air_drag");
+    const rasp::Json& c = d["candidates"][0];
+    const double s = c["parameters"]["drag_coefficient_scale"].asDouble();
+    const double sig = c["uncertainty_1sigma"]["drag_coefficient_scale"].asDouble();
+    // Recovered within 3 % (the fit's 1σ is ≈ 0.5–1 % at σ = 20 µm; the simulator's 1 µm step error adds
+    // a bias of < 0.5 %), and within 4σ of its own stated uncertainty.
+    CHECK(s == doctest::Approx(p.dragScale).epsilon(0.03));
+    CHECK(std::abs(s - p.dragScale) < 4 * sig + 0.005 * p.dragScale);
+    CHECK(d["gain"]["reduction"].asDouble() > 0);
+    CHECK(d["gain"]["ci95"][0].asDouble() > 0);
+    MESSAGE("drag scale " << p.dragScale << " -> " << s << " +- " << sig << "; gain " << d["gain"]["reduction"].asDouble());
+}
+
+TEST_CASE("diagnose flow_tracks: a Magnus-like lift (outside the vocabulary) gives unexplained") {
+    // Lift κ (ŷ × v) of a spinning grain, in vacuum: perpendicular to the velocity, which no drag (along
+    // −v) can produce. κ U(3, 8) 1/s: 0.3–3 mm over 20 ms at 1–4 m/s.
+    std::mt19937_64 g(22);
+    rasp::truth::FlightTruth p;
+    p.magnus = draw(g, 3.0, 8.0);
+    const rasp::Json d = diagnoseFlowTruth(p, flowCamera(), 32, "magnus");
+    INFO(d["verdict_reason"].asString());
+    CHECK(d["verdict"].asString() == "unexplained");
+}
+
+TEST_CASE("diagnose flow_tracks: 3-D tracks on one plane are two measured coordinates; a tilted plane is an error") {
+    // What sandbox track writes: track,t,x,y,z with every point on its measurement plane y = 0.
+    rasp::test::TempDir dir("flowdiag_planar");
+    rasp::truth::FlightTruth p;
+    rasp::truth::FlowCamera cam = flowCamera();
+    cam.tracks = 8;
+    cam.threeD = true;  // y column, but flights in the plane y = 0 and no noise on y:
+    std::string csv = rasp::truth::flowCsv(p, cam, 5);
+    rasp::Measurement m;
+    m.kind = rasp::Measurement::Kind::FlowTracks;
+    rasp::parseMeasurementCsv(csv, "t.csv", m);
+    std::ostringstream flat;
+    flat.precision(10);
+    flat << "track,t,x,y,z\n";
+    for (const auto& s : m.series)
+        for (size_t k = 0; k < s.t.size(); ++k) flat << s.id << "," << s.t[k] << "," << s.x[k] << ",0," << s.z[k] << "\n";
+    std::ofstream(dir / "flat.csv") << flat.str();
+    std::ofstream(dir / "m.yaml") << "kind: flow_tracks\nscene: " << kFlowScene << "\ndata: flat.csv\nnoise_m: 2.0e-5\n";
+    rasp::DiagnoseOptions o;
+    o.measurementPath = dir / "m.yaml";
+    o.quiet = true;
+    o.resamples = 100;
+    const rasp::Json d = rasp::runDiagnosis(o);
+    CHECK(d["measured_coordinates"].asString().find("two in-plane") != std::string::npos);
+    CHECK(d["baseline"]["nuisance_parameters_per_track"].asDouble() == 4);
+    CHECK(d["verdict"].asString() == "none");
+    // the same points on a plane tilted about x (a camera looking down at 30°): not a side view
+    std::ostringstream tilt;
+    tilt.precision(10);
+    tilt << "track,t,x,y,z\n";
+    for (const auto& s : m.series)
+        for (size_t k = 0; k < s.t.size(); ++k)
+            tilt << s.id << "," << s.t[k] << "," << s.x[k] << "," << 0.5 * s.z[k] << "," << 0.8660254037844386 * s.z[k] << "\n";
+    std::ofstream(dir / "tilt.csv") << tilt.str();
+    std::ofstream(dir / "t.yaml") << "kind: flow_tracks\nscene: " << kFlowScene << "\ndata: tilt.csv\nnoise_m: 2.0e-5\n";
+    o.measurementPath = dir / "t.yaml";
+    CHECK_THROWS_WITH_AS(rasp::runDiagnosis(o), doctest::Contains("not vertical"), rasp::InputError);
+}
+
+namespace {
+
+/// The tracker's end-to-end loop (issue 8): `sandbox run` the launch scene (with or without air) and
+/// its side camera, `sandbox track` the frames on the plane y = 0, `sandbox diagnose` tracks.csv
+/// against the vacuum baseline. Returns the diagnosis.
+rasp::Json renderTrackDiagnose(const std::string& scene, const std::string& tag, std::vector<std::string> sets) {
+    rasp::test::TempDir dir("flowloop_" + tag);
+    const std::string run = dir / "run", track = dir / "track";
+    REQUIRE(rasp::test::runQuiet(scene, run, sets) == 0);
+    const rasp::TrackOptions to = rasp::parseTrackArgs({run + "/frames/side", "--camera", run + "/frames/side/calibration.yaml",
+                                                        "-o", track, "--fps", "2000", "--plane-y", "0", "--no-overlay",
+                                                        "--quiet"});
+    const rasp::TrackResult tr = rasp::runTracker(to);
+    MESSAGE(tag << ": " << tr.frames << " frames, " << tr.tracks << " tracks");
+    CHECK(tr.tracks >= 20);
+    // noise_m is not stated: the tracker's centroid error is estimated from the data (third differences)
+    std::ofstream(dir / "m.yaml") << "kind: flow_tracks\nscene: " << kFlowScene << "\ndata: track/tracks.csv\n";
+    rasp::DiagnoseOptions o;
+    o.measurementPath = dir / "m.yaml";
+    o.quiet = true;
+    o.resamples = 500;
+    return rasp::runDiagnosis(o);
+}
+
+}  // namespace
+
+TEST_CASE("diagnose flow_tracks: rendered, tracked flights in air give air_drag against the vacuum baseline") {
+    // Quick mode (sanitizer build): half the frames (12.5 ms; drag still bends every track by > 0.1 mm).
+    std::vector<std::string> sets;
+    if (rasp::test::quickMode()) sets.push_back("time.duration=0.0125");
+    const rasp::Json d = renderTrackDiagnose(kFlowAirScene, "air", sets);
+    INFO(d["verdict_reason"].asString());
+    CHECK(d["verdict"].asString() == "air_drag");
+    const double s = d["candidates"][0]["parameters"]["drag_coefficient_scale"].asDouble();
+    // The run's drag is the correlation itself (scale 1); the tracker maps rendered centroids, so the
+    // tolerance is 5 %: centroid errors of ~0.05 px = 4 µm over paths bent by millimetres.
+    CHECK(s == doctest::Approx(1.0).epsilon(0.05));
+    CHECK(d["gain"]["ci95"][0].asDouble() > 0);
+    MESSAGE("tracked air run: scale " << s << ", noise " << d["noise_m"].asDouble() * 1e6 << " um, gain "
+                                      << d["gain"]["reduction"].asDouble());
+}
+
+TEST_CASE("diagnose flow_tracks: rendered, tracked flights in vacuum give none") {
+    std::vector<std::string> sets;
+    if (rasp::test::quickMode()) sets.push_back("time.duration=0.0125");
+    const rasp::Json d = renderTrackDiagnose(kFlowScene, "vacuum", sets);
+    INFO(d["verdict_reason"].asString());
+    CHECK(d["verdict"].asString() == "none");
+    MESSAGE("tracked vacuum run: chi2/dof " << d["baseline"]["chi2_per_dof"].asDouble() << ", noise "
+                                            << d["noise_m"].asDouble() * 1e6 << " um");
+}

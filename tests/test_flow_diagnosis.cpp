@@ -225,23 +225,67 @@ TEST_CASE("diagnose flow_tracks: 3-D tracks on one plane are two measured coordi
 
 namespace {
 
-/// The tracker's end-to-end loop (issue 8): `sandbox run` the launch scene (with or without air) and
-/// its side camera, `sandbox track` the frames on the plane y = 0, `sandbox diagnose` tracks.csv
-/// against the vacuum baseline. Returns the diagnosis.
-rasp::Json renderTrackDiagnose(const std::string& scene, const std::string& tag, std::vector<std::string> sets) {
-    rasp::test::TempDir dir("flowloop_" + tag);
-    const std::string run = dir / "run", track = dir / "track";
+/// `sandbox run` SCENE with its side camera, then `sandbox track` its frames on the plane y = 0.
+/// Returns tracks.csv.
+std::string renderAndTrack(const rasp::test::TempDir& dir, const std::string& scene, const std::string& tag,
+                           std::vector<std::string> sets) {
+    const std::string run = dir / (tag + "_run"), track = dir / (tag + "_track");
     REQUIRE(rasp::test::runQuiet(scene, run, sets) == 0);
-    const rasp::TrackOptions to = rasp::parseTrackArgs({run + "/frames/side", "--camera", run + "/frames/side/calibration.yaml",
-                                                        "-o", track, "--fps", "2000", "--plane-y", "0", "--no-overlay",
-                                                        "--quiet"});
-    const rasp::TrackResult tr = rasp::runTracker(to);
+    const rasp::TrackResult tr = rasp::runTracker(rasp::parseTrackArgs(
+        {run + "/frames/side", "--camera", run + "/frames/side/calibration.yaml", "-o", track, "--fps", "2000",
+         "--plane-y", "0", "--no-overlay", "--quiet"}));
     MESSAGE(tag << ": " << tr.frames << " frames, " << tr.tracks << " tracks");
     CHECK(tr.tracks >= 20);
-    // noise_m is not stated: the tracker's centroid error is estimated from the data (third differences)
-    std::ofstream(dir / "m.yaml") << "kind: flow_tracks\nscene: " << kFlowScene << "\ndata: track/tracks.csv\n";
+    return track + "/tracks.csv";
+}
+
+/// The tracker's position error on footage with known truth: the launch scene in vacuum under a
+/// different gravity (−4 m/s²: other paths over the pixel grid than the measured clips), whose flights
+/// are exact parabolas from the scene's launch states. Each tracked point is matched to the nearest
+/// true centre at its time; returns the rms error per coordinate after removing each track's mean error
+/// (a constant offset is absorbed by the fitted start position of every model).
+double calibrateTrackerNoise(const rasp::test::TempDir& dir, std::vector<std::string> sets) {
+    sets.push_back("gravity=[0, 0, -4.0]");
+    const std::string csv = renderAndTrack(dir, kFlowScene, "calibration", sets);
+    const rasp::Scene scene = rasp::loadScene(kFlowScene);
+    const auto& launch = scene.particles.at(0).entries;
+    rasp::Measurement m;
+    m.kind = rasp::Measurement::Kind::FlowTracks;
+    rasp::parseMeasurementCsv(rasp::test::slurp(csv), csv, m);
+    double sum2 = 0, n = 0, sumRaw2 = 0;
+    for (const auto& s : m.series) {
+        std::vector<double> ex, ez;
+        for (size_t k = 0; k < s.t.size(); ++k) {
+            const double t = s.t[k];
+            double best = 1e9, bx = 0, bz = 0;
+            for (const auto& e : launch) {
+                const rasp::Vec3 p = e.position + e.velocity * t + 0.5 * rasp::Vec3(0, 0, -4.0) * t * t;
+                const double dx = s.x[k] - p.x(), dz = s.z[k] - p.z();
+                if (std::hypot(dx, dz) < best) { best = std::hypot(dx, dz); bx = dx; bz = dz; }
+            }
+            REQUIRE(best < 0.2e-3);  // every tracked point is one of the spheres (a sphere is 0.5 mm across)
+            ex.push_back(bx);
+            ez.push_back(bz);
+        }
+        double mx = 0, mz = 0;
+        for (size_t k = 0; k < ex.size(); ++k) { mx += ex[k] / double(ex.size()); mz += ez[k] / double(ez.size()); }
+        for (size_t k = 0; k < ex.size(); ++k) {
+            sum2 += (ex[k] - mx) * (ex[k] - mx) + (ez[k] - mz) * (ez[k] - mz);
+            sumRaw2 += ex[k] * ex[k] + ez[k] * ez[k];
+            n += 2;
+        }
+    }
+    const double sigma = std::sqrt(sum2 / n);
+    MESSAGE("tracker calibration: rms error " << sigma * 1e6 << " um per coordinate (" << std::sqrt(sumRaw2 / n) * 1e6
+                                              << " um with the per-track offsets)");
+    return sigma;
+}
+
+rasp::Json diagnoseTracks(const rasp::test::TempDir& dir, const std::string& csv, double noise, const std::string& tag) {
+    std::ofstream(dir / (tag + ".yaml")) << "kind: flow_tracks\nscene: " << kFlowScene << "\ndata: " << csv
+                                         << "\nnoise_m: " << noise << "\n";
     rasp::DiagnoseOptions o;
-    o.measurementPath = dir / "m.yaml";
+    o.measurementPath = dir / (tag + ".yaml");
     o.quiet = true;
     o.resamples = 500;
     return rasp::runDiagnosis(o);
@@ -249,28 +293,35 @@ rasp::Json renderTrackDiagnose(const std::string& scene, const std::string& tag,
 
 }  // namespace
 
-TEST_CASE("diagnose flow_tracks: rendered, tracked flights in air give air_drag against the vacuum baseline") {
-    // Quick mode (sanitizer build): half the frames (12.5 ms; drag still bends every track by > 0.1 mm).
+TEST_CASE("diagnose flow_tracks: tracker loop: rendered and tracked flights in air give air_drag, in vacuum none") {
+    // Issue 8's loop: run with air drag → render (side camera, 2000 fps) → sandbox track → diagnose
+    // against the vacuum baseline. Tracker noise: calibrated on a third clip with known truth (see
+    // calibrateTrackerNoise); the white-noise estimate from third differences is ≈ 2× too small for
+    // rendered discs, whose centroid error depends on the sub-pixel phase and so is correlated from frame
+    // to frame (docs/diagnose.md). Quick mode (sanitizer build): 12.5 ms of flight instead of 25 ms.
+    rasp::test::TempDir dir("flowloop");
     std::vector<std::string> sets;
     if (rasp::test::quickMode()) sets.push_back("time.duration=0.0125");
-    const rasp::Json d = renderTrackDiagnose(kFlowAirScene, "air", sets);
-    INFO(d["verdict_reason"].asString());
-    CHECK(d["verdict"].asString() == "air_drag");
-    const double s = d["candidates"][0]["parameters"]["drag_coefficient_scale"].asDouble();
-    // The run's drag is the correlation itself (scale 1); the tracker maps rendered centroids, so the
-    // tolerance is 5 %: centroid errors of ~0.05 px = 4 µm over paths bent by millimetres.
-    CHECK(s == doctest::Approx(1.0).epsilon(0.05));
-    CHECK(d["gain"]["ci95"][0].asDouble() > 0);
-    MESSAGE("tracked air run: scale " << s << ", noise " << d["noise_m"].asDouble() * 1e6 << " um, gain "
-                                      << d["gain"]["reduction"].asDouble());
-}
+    const double noise = calibrateTrackerNoise(dir, sets);
+    CHECK(noise < 0.2 * 8.3e-5);  // below 0.2 px (0.083 mm/px): the tracker's sparse-case accuracy (docs/tracker.md)
 
-TEST_CASE("diagnose flow_tracks: rendered, tracked flights in vacuum give none") {
-    std::vector<std::string> sets;
-    if (rasp::test::quickMode()) sets.push_back("time.duration=0.0125");
-    const rasp::Json d = renderTrackDiagnose(kFlowScene, "vacuum", sets);
-    INFO(d["verdict_reason"].asString());
-    CHECK(d["verdict"].asString() == "none");
-    MESSAGE("tracked vacuum run: chi2/dof " << d["baseline"]["chi2_per_dof"].asDouble() << ", noise "
-                                            << d["noise_m"].asDouble() * 1e6 << " um");
+    const rasp::Json air = diagnoseTracks(dir, renderAndTrack(dir, kFlowAirScene, "air", sets), noise, "air");
+    INFO("air: " << air["verdict_reason"].asString());
+    CHECK(air["verdict"].asString() == "air_drag");
+    const double s = air["candidates"][0]["parameters"]["drag_coefficient_scale"].asDouble();
+    // The run's drag is the correlation itself (scale 1). 5 %: the scale is resolved to ≈ 0.5 % here,
+    // the rest allows for tracker errors that are not white.
+    CHECK(s == doctest::Approx(1.0).epsilon(0.05));
+    CHECK(air["gain"]["reduction"].asDouble() > 0);
+    CHECK(air["gain"]["ci95"][0].asDouble() > 0);
+    MESSAGE("tracked air run: scale " << s << " +- " << air["candidates"][0]["uncertainty_1sigma"]["drag_coefficient_scale"].asDouble()
+                                      << ", baseline chi2/dof " << air["baseline"]["chi2_per_dof"].asDouble()
+                                      << ", held-out chi2/dof " << air["candidates"][0]["heldout_chi2_per_dof"].asDouble()
+                                      << ", gain " << air["gain"]["reduction"].asDouble());
+
+    const rasp::Json vac = diagnoseTracks(dir, renderAndTrack(dir, kFlowScene, "vacuum", sets), noise, "vacuum");
+    INFO("vacuum: " << vac["verdict_reason"].asString());
+    CHECK(vac["verdict"].asString() == "none");
+    MESSAGE("tracked vacuum run: chi2/dof " << vac["baseline"]["chi2_per_dof"].asDouble() << " (third-difference estimate "
+                                            << vac["noise_estimated_m"].asDouble() * 1e6 << " um)");
 }

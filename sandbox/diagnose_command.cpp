@@ -31,7 +31,8 @@ std::string markdown(const Json& d) {
       << "`, data `" << d["data"].asString() << "`.\n\n";
     o << "**Verdict: `" << d["verdict"].asString() << "`** — " << d["verdict_reason"].asString() << ".\n\n";
     o << "Tracker noise σ = " << fmt(d["noise_m"].asDouble() * 1e6, "%.2f") << " µm (" << d["noise_source"].asString()
-      << "; the estimate from second differences is " << fmt(d["noise_estimated_m"].asDouble() * 1e6, "%.2f")
+      << (d["kind"].asString() == "flow_tracks" ? "; the estimate from third differences is "
+                                                : "; the estimate from second differences is ") << fmt(d["noise_estimated_m"].asDouble() * 1e6, "%.2f")
       << " µm).\n\n";
     o << "Baseline: rmse " << fmt(b["rmse"].asDouble() * 1e6, "%.2f") << " µm, χ²/dof = "
       << fmt(b["chi2_per_dof"].asDouble(), "%.3f") << " over " << fmt(b["dof"].asDouble(), "%.0f")

@@ -108,7 +108,7 @@ def flow_plots(d, pd, out_dir, written):
     pts = []
     for tr in tracks:
         t = np.array(tr["t"]) - tr["t"][0]
-        if len(t) < 6:
+        if len(t) < 10:  # a short track's acceleration is mostly noise
             continue
         tm = 0.5 * t[-1]
         v, acc = [], []
@@ -122,7 +122,7 @@ def flow_plots(d, pd, out_dir, written):
             pts.append((sp * sp, -np.dot(acc - g, v) / sp))
     if pts:
         x, y = zip(*pts)
-        ax.plot(x, y, "o", ms=3, label="data (quadratic fit per track)")
+        ax.plot(x, y, "o", ms=3, label="data (quadratic fit per track of ≥ 10 samples)")
     vs = np.array(pd["curve_speeds"])
     ax.plot(vs ** 2, pd["deceleration_baseline"], "-", color="k", label="baseline")
     if ext != "baseline":

@@ -42,10 +42,10 @@ rasp::Json diagnoseFlowTruth(const rasp::truth::FlightTruth& p, const rasp::trut
 }
 
 /// The default synthetic flow: 40 tracks of 5–40 frames at 2000 fps, σ = 20 µm (a tracker at ~0.1 mm
-/// per pixel and 0.2 px centroid error), fewer under RASP_TEST_QUICK.
+/// per pixel and 0.2 px centroid error); 8 under RASP_TEST_QUICK (the sanitizer build, ~10× slower).
 rasp::truth::FlowCamera flowCamera() {
     rasp::truth::FlowCamera c;
-    c.tracks = rasp::test::quickMode() ? 16 : 40;
+    c.tracks = rasp::test::quickMode() ? 8 : 40;
     return c;
 }
 
@@ -176,6 +176,10 @@ TEST_CASE("diagnose flow_tracks: hidden air drag is found and its C_d scale reco
 TEST_CASE("diagnose flow_tracks: a Magnus-like lift (outside the vocabulary) gives unexplained") {
     // Lift κ (ŷ × v) of a spinning grain, in vacuum: perpendicular to the velocity, which no drag (along
     // −v) can produce. κ U(3, 8) 1/s: 0.3–3 mm over 20 ms at 1–4 m/s.
+    if (rasp::test::quickMode()) {
+        MESSAGE("skipped under RASP_TEST_QUICK: the same diagnosis code path as the drag test, 90 s in the sanitizer build");
+        return;
+    }
     std::mt19937_64 g(22);
     rasp::truth::FlightTruth p;
     p.magnus = draw(g, 3.0, 8.0);
@@ -184,7 +188,7 @@ TEST_CASE("diagnose flow_tracks: a Magnus-like lift (outside the vocabulary) giv
     CHECK(d["verdict"].asString() == "unexplained");
 }
 
-TEST_CASE("diagnose flow_tracks: 3-D tracks on one plane are two measured coordinates; a tilted plane is an error") {
+TEST_CASE("diagnose flow_tracks: 3-D tracks on one plane are two measured coordinates, a tilted plane is an error") {
     // What sandbox track writes: track,t,x,y,z with every point on its measurement plane y = 0.
     rasp::test::TempDir dir("flowdiag_planar");
     rasp::truth::FlightTruth p;
@@ -298,10 +302,10 @@ TEST_CASE("diagnose flow_tracks: tracker loop: rendered and tracked flights in a
     // against the vacuum baseline. Tracker noise: calibrated on a third clip with known truth (see
     // calibrateTrackerNoise); the white-noise estimate from third differences is ≈ 2× too small for
     // rendered discs, whose centroid error depends on the sub-pixel phase and so is correlated from frame
-    // to frame (docs/diagnose.md). Quick mode (sanitizer build): 12.5 ms of flight instead of 25 ms.
+    // to frame (docs/diagnose.md). Quick mode (sanitizer build): 7.5 ms of flight instead of 25 ms.
     rasp::test::TempDir dir("flowloop");
     std::vector<std::string> sets;
-    if (rasp::test::quickMode()) sets.push_back("time.duration=0.0125");
+    if (rasp::test::quickMode()) sets.push_back("time.duration=0.0075");
     const double noise = calibrateTrackerNoise(dir, sets);
     CHECK(noise < 0.2 * 8.3e-5);  // below 0.2 px (0.083 mm/px): the tracker's sparse-case accuracy (docs/tracker.md)
 

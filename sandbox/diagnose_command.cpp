@@ -45,7 +45,9 @@ std::string markdown(const Json& d) {
           << d["particle"]["material"].asString() << ", mass " << fmt(d["particle"]["mass"].asDouble(), "%.4g")
           << " kg; measured: " << d["measured_coordinates"].asString() << ". Per track its start position and "
           << "velocity are fitted for every model (" << fmt(b["nuisance_parameters_per_track"].asDouble(), "%.0f")
-          << " numbers, counted in the degrees of freedom).\n\n";
+          << " numbers, counted in the degrees of freedom). Flight-step error of the simulator (first order "
+          << "with drag, from a run at half the step): rms " << fmt(d["simulator_numerical_rms_m"].asDouble() * 1e6, "%.3f")
+          << " µm.\n\n";
     o << "Fitted on " << series << " " << d["split"]["train"].dump(0) << ", judged on held-out " << series << " "
       << d["split"]["heldout"].dump(0) << ".\n\n";
     o << "| cause | parameters (± 1σ) | training χ²/dof | ΔBIC vs baseline | held-out rmse [µm] | held-out χ²/dof |\n";

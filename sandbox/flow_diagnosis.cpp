@@ -258,6 +258,31 @@ public:
         return fits;
     }
 
+    /// The flight step's error on fitted tracks under the simulator's current fluid: the same starts flown
+    /// at half the step; the step loop is first order in h with drag, so the error is ≈ 2× the change.
+    /// Returns its rms over the residual components [m].
+    double stepErrorRms(const std::vector<size_t>& which, const std::vector<TrackFit>& fits) const {
+        std::vector<FlightStart> starts;
+        std::vector<const std::vector<double>*> times;
+        for (size_t j = 0; j < which.size(); ++j) {
+            starts.push_back(start(fits[j].p, fits[j].u));
+            times.push_back(&tracks_[which[j]].tau);
+        }
+        const double h = sim_.step();
+        sim_.setStep(0.5 * h);
+        const auto fine = sim_.run(starts, times, threads_);
+        sim_.setStep(h);
+        double s2 = 0, n = 0;
+        for (size_t j = 0; j < which.size(); ++j)
+            for (size_t k = 0; k < fine[j].size(); ++k)
+                for (size_t a = 0; a < dims(); ++a) {
+                    const double e = 2.0 * (fits[j].pred[a][k] - fine[j][k].dot(obs_.axes[a]));
+                    s2 += e * e;
+                    n += 1;
+                }
+        return std::sqrt(s2 / std::max(n, 1.0));
+    }
+
     double chi2(const std::vector<size_t>& which) const {
         double c = 0;
         for (const TrackFit& f : fitAll(which)) c += f.chi2;  // summed in track order: deterministic
@@ -265,7 +290,7 @@ public:
     }
 
 private:
-    FlightSimulator& sim_;
+    FlightSimulator& sim_;  // setStep in stepErrorRms: the simulator is the problem's to drive
     double sigma_;
     int threads_;
     Observation obs_;
@@ -378,6 +403,7 @@ Json diagnoseFlowTracks(const Measurement& m, const DiagnoseSettings& settings) 
     const double scaleSigma = scale * sigU[0];
     sim.setFluid(airModel(best.u[0]));
     const auto fitsTest = prob.fitAll(test);
+    const double stepError = prob.stepErrorRms(test, fitsTest);
     CandidateScore sc;
     sc.cause = "air_drag";
     sc.parameters = 1;
@@ -434,6 +460,9 @@ Json diagnoseFlowTracks(const Measurement& m, const DiagnoseSettings& settings) 
     out["noise_source"] = m.noise ? "stated (noise_m)" : "estimated from third differences";
     out["noise_estimated_m"] = noiseEst;
     out["measured_coordinates"] = prob.obs().description;
+    // The flight step's error (first order with drag) on the held-out tracks under the fitted air_drag
+    // model; it is exact (0) for gravity alone. Compare with noise_m: it should be far below.
+    out["simulator_numerical_rms_m"] = stepError;
     Json part = Json::object();
     part["radius"] = sim.radius();
     part["mass"] = sim.mass();

@@ -11,6 +11,7 @@
 #include <thread>
 
 #include "contact_models/restitution_law.h"
+#include "sandbox/diagnosis_report.h"
 #include "sandbox/drop_simulator.h"
 #include "sandbox/errors.h"
 #include "sandbox/model_selection.h"
@@ -380,45 +381,18 @@ Json diagnoseDropTest(const Measurement& m, const DiagnoseSettings& settings) {
     }
     const Gain gain = heldOutGain(sseB, sseE, nn, settings.resamples, settings.seed);
 
-    Json out = Json::object();
-    out["kind"] = "drop_test";
-    out["measurement"] = m.file;
-    out["scene"] = m.scenePath;
-    out["data"] = m.dataPath;
-    out["verdict"] = v.cause;
-    out["verdict_reason"] = v.reason;
-    out["noise_m"] = sigma;
-    out["noise_source"] = m.noise ? "stated (noise_m)" : "estimated from second differences";
-    out["noise_estimated_m"] = noiseEst;
+    Json out = diagnosisHeader(m, v, sigma, noiseEst, "second differences");
     out["simulator_numerical_rms_m"] = prob.numericalRms();
     double sseAll = 0, nAllRes = 0;
     for (const auto& f : baseAll) { sseAll += f.sse; nAllRes += f.n; }
-    Json b = Json::object();
-    b["rmse"] = std::sqrt(sseAll / nAllRes);
-    b["chi2"] = chi2All;
-    b["dof"] = dofAll;
-    b["chi2_per_dof"] = chi2All / dofAll;
-    b["chi2_quantile_0999"] = chi2Quantile(dofAll, kConsistencyQuantile);
-    b["train_bic"] = baseScore.bic();
-    b["heldout_chi2_per_dof"] = baseScore.chi2Test / baseScore.dofTest;
-    out["baseline"] = b;
+    out["baseline"] = baselineJson(baseScore, chi2All, dofAll, sseAll, nAllRes);
     out["candidates"] = cands;
-    Json g = Json::object();
-    g["model"] = ext >= 0 ? scores[size_t(ext)].cause : std::string("baseline");
-    g["heldout_rmse_baseline"] = gain.rmseBaseline;
-    g["heldout_rmse_extended"] = gain.rmseExtended;
-    g["reduction"] = gain.reduction;
-    g["ci95"] = Json::array({gain.ciLo, gain.ciHi});
-    g["bootstrap"] = "percentile, " + std::to_string(settings.resamples) + " resamples of the held-out drops";
-    out["gain"] = g;
-    Json split = Json::object();
-    Json tr = Json::array(), te = Json::array();
-    for (size_t i : train) tr.push_back(prob.drop(i).data->id);
-    for (size_t i : test) te.push_back(prob.drop(i).data->id);
-    split["train"] = tr;
-    split["heldout"] = te;
-    split["rule"] = "drops ranked by release height; even ranks train, odd ranks are held out";
-    out["split"] = split;
+    out["gain"] = gainJson(gain, ext >= 0 ? scores[size_t(ext)].cause : std::string("baseline"), settings.resamples,
+                           "drops");
+    std::vector<std::string> trainIds, testIds;
+    for (size_t i : train) trainIds.push_back(prob.drop(i).data->id);
+    for (size_t i : test) testIds.push_back(prob.drop(i).data->id);
+    out["split"] = splitJson(trainIds, testIds, "drops ranked by release height; even ranks train, odd ranks are held out");
 
     // Data for the plots: every drop under the baseline and the extended model (fitted on training).
     Json pd = Json::object();

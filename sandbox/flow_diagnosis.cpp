@@ -11,6 +11,7 @@
 #include <limits>
 #include <numeric>
 
+#include "sandbox/diagnosis_report.h"
 #include "sandbox/errors.h"
 #include "sandbox/flight_simulator.h"
 #include "sandbox/fluid_drag.h"
@@ -449,16 +450,7 @@ Json diagnoseFlowTracks(const Measurement& m, const DiagnoseSettings& settings) 
     }
     const Gain gain = heldOutGain(sseB, sseE, nn, settings.resamples, settings.seed);
 
-    Json out = Json::object();
-    out["kind"] = "flow_tracks";
-    out["measurement"] = m.file;
-    out["scene"] = m.scenePath;
-    out["data"] = m.dataPath;
-    out["verdict"] = v.cause;
-    out["verdict_reason"] = v.reason;
-    out["noise_m"] = sigma;
-    out["noise_source"] = m.noise ? "stated (noise_m)" : "estimated from third differences";
-    out["noise_estimated_m"] = noiseEst;
+    Json out = diagnosisHeader(m, v, sigma, noiseEst, "third differences");
     out["measured_coordinates"] = prob.obs().description;
     // The flight step's error (first order with drag) on the held-out tracks under the fitted air_drag
     // model; it is exact (0) for gravity alone. Compare with noise_m: it should be far below.
@@ -472,33 +464,17 @@ Json diagnoseFlowTracks(const Measurement& m, const DiagnoseSettings& settings) 
     out["particle"] = part;
     double sseAll = 0, nAllRes = 0;
     for (const auto& fa : baseAll) { sseAll += fa.sse; nAllRes += fa.n; }
-    Json b = Json::object();
-    b["rmse"] = std::sqrt(sseAll / nAllRes);
-    b["chi2"] = chi2All;
-    b["dof"] = dofAll;
-    b["chi2_per_dof"] = chi2All / dofAll;
-    b["chi2_quantile_0999"] = chi2Quantile(dofAll, kConsistencyQuantile);
-    b["train_bic"] = baseScore.bic();
-    b["heldout_chi2_per_dof"] = baseScore.chi2Test / baseScore.dofTest;
+    Json b = baselineJson(baseScore, chi2All, dofAll, sseAll, nAllRes);
     b["nuisance_parameters_per_track"] = nuisPerTrack;
     out["baseline"] = b;
     out["candidates"] = cands;
-    Json g = Json::object();
-    g["model"] = ext >= 0 ? scores[size_t(ext)].cause : std::string("baseline");
-    g["heldout_rmse_baseline"] = gain.rmseBaseline;
-    g["heldout_rmse_extended"] = gain.rmseExtended;
-    g["reduction"] = gain.reduction;
-    g["ci95"] = Json::array({gain.ciLo, gain.ciHi});
-    g["bootstrap"] = "percentile, " + std::to_string(settings.resamples) + " resamples of the held-out tracks";
-    out["gain"] = g;
-    Json split = Json::object();
-    Json tr = Json::array(), te = Json::array();
-    for (size_t i : train) tr.push_back(prob.track(i).data->id);
-    for (size_t i : test) te.push_back(prob.track(i).data->id);
-    split["train"] = tr;
-    split["heldout"] = te;
-    split["rule"] = "tracks ranked by their model-free initial speed; even ranks train, odd ranks are held out";
-    out["split"] = split;
+    out["gain"] = gainJson(gain, ext >= 0 ? scores[size_t(ext)].cause : std::string("baseline"), settings.resamples,
+                           "tracks");
+    std::vector<std::string> trainIds, testIds;
+    for (size_t i : train) trainIds.push_back(prob.track(i).data->id);
+    for (size_t i : test) testIds.push_back(prob.track(i).data->id);
+    out["split"] = splitJson(trainIds, testIds,
+                             "tracks ranked by their model-free initial speed; even ranks train, odd ranks are held out");
 
     // Plot data: every track under the baseline and the extended model (fitted on the training tracks).
     Json pd = Json::object();

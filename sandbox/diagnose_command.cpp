@@ -7,6 +7,7 @@
 #include "sandbox/atomic_file.h"
 #include "sandbox/drop_diagnosis.h"
 #include "sandbox/errors.h"
+#include "sandbox/flow_diagnosis.h"
 #include "sandbox/incline_diagnosis.h"
 #include "sandbox/measurement.h"
 #include "sandbox/run_command.h"
@@ -34,19 +35,29 @@ std::string markdown(const Json& d) {
     const bool deg = d.find("residual_unit") && d["residual_unit"].asString() == "deg";
     const double scale = deg ? 1.0 : 1e6;
     const char* unit = deg ? "°" : "µm";
+    const std::string kind = d["kind"].asString();
+    const bool flow = kind == "flow_tracks";
     if (deg)
         o << "Angle noise σ = " << fmt(d["noise_deg"].asDouble(), "%.3f") << "° (" << d["noise_source"].asString()
           << "; the pooled spread of repeated trials is " << fmt(d["noise_estimated_deg"].asDouble(), "%.3f") << "°).\n\n";
     else
         o << "Tracker noise σ = " << fmt(d["noise_m"].asDouble() * 1e6, "%.2f") << " µm (" << d["noise_source"].asString()
-          << "; the estimate from second differences is " << fmt(d["noise_estimated_m"].asDouble() * 1e6, "%.2f")
-          << " µm).\n\n";
+          << (flow ? "; the estimate from third differences is " : "; the estimate from second differences is ")
+          << fmt(d["noise_estimated_m"].asDouble() * 1e6, "%.2f") << " µm).\n\n";
     o << "Baseline: rmse " << fmt(b["rmse"].asDouble() * scale, "%.3g") << " " << unit << ", χ²/dof = "
       << fmt(b["chi2_per_dof"].asDouble(), "%.3f") << " over " << fmt(b["dof"].asDouble(), "%.0f")
       << " degrees of freedom (consistent with the noise if χ² ≤ " << fmt(b["chi2_quantile_0999"].asDouble(), "%.1f")
       << ", the 0.999 quantile).\n\n";
-    const char* what = d["kind"].asString() == "drop_test" ? "drops" : "trials";
-    o << "Fitted on " << what << " " << d["split"]["train"].dump(0) << ", judged on held-out " << what << " "
+    const char* series = kind == "drop_test" ? "drops" : flow ? "tracks" : "trials";
+    if (flow)
+        o << "Particle: radius " << fmt(d["particle"]["radius"].asDouble() * 1e3, "%.4g") << " mm, "
+          << d["particle"]["material"].asString() << ", mass " << fmt(d["particle"]["mass"].asDouble(), "%.4g")
+          << " kg; measured: " << d["measured_coordinates"].asString() << ". Per track its start position and "
+          << "velocity are fitted for every model (" << fmt(b["nuisance_parameters_per_track"].asDouble(), "%.0f")
+          << " numbers, counted in the degrees of freedom). Flight-step error of the simulator (first order "
+          << "with drag, from a run at half the step): rms " << fmt(d["simulator_numerical_rms_m"].asDouble() * 1e6, "%.3f")
+          << " µm.\n\n";
+    o << "Fitted on " << series << " " << d["split"]["train"].dump(0) << ", judged on held-out " << series << " "
       << d["split"]["heldout"].dump(0) << ".\n\n";
     o << "| cause | parameters (± 1σ) | training χ²/dof | ΔBIC vs baseline | held-out rmse [" << unit
       << "] | held-out χ²/dof |\n";
@@ -70,8 +81,11 @@ std::string markdown(const Json& d) {
       << " … " << fmt(100 * g["ci95"][1].asDouble(), "%.1f") << " %, " << g["bootstrap"].asString() << ").\n\n";
     o << "Rules and equations: docs/diagnose.md. Wall time " << fmt(d["wall_time_s"].asDouble(), "%.1f") << " s on "
       << d["threads"].asInt() << " threads.\n\n";
-    if (d["kind"].asString() == "incline")
+    if (kind == "incline")
         o << "![data vs models](diagnosis_incline.png)\n\n![residuals](diagnosis_residuals.png)\n";
+    else if (flow)
+        o << "![data vs models](diagnosis_tracks.png)\n\n![residuals](diagnosis_residuals.png)\n\n"
+          << "![deceleration along the velocity vs speed squared](diagnosis_deceleration.png)\n";
     else
         o << "![data vs models](diagnosis_tracks.png)\n\n![residuals](diagnosis_residuals.png)\n\n"
           << "![restitution vs impact speed](diagnosis_restitution.png)\n";
@@ -90,10 +104,7 @@ Json runDiagnosis(const DiagnoseOptions& opt) {
     switch (m.kind) {
         case Measurement::Kind::DropTest: d = diagnoseDropTest(m, s); break;
         case Measurement::Kind::Incline: d = diagnoseIncline(m, s); break;
-        case Measurement::Kind::FlowTracks:
-            throw InputError(opt.measurementPath + ": kind " + measurementKindName(m.kind) +
-                             " is read and validated, but its diagnosis is not implemented yet (docs/diagnose.md); "
-                             "implemented: drop_test, incline");
+        case Measurement::Kind::FlowTracks: d = diagnoseFlowTracks(m, s); break;
     }
     Json plotData = d["plot_data"];
     Json& obj = d;

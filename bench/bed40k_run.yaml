@@ -1,5 +1,5 @@
-# Benchmark (issue 2): the settled 40000-sphere bed, 1 mm spheres, E = 5e7 Pa, dt = 5 µs,
-# Hertz + history + EPSD2 (the parameters of ../shared/reference/physics.md §6, as measured with LIGGGHTS).
+# Benchmark (issues 2 and 7): the settled 40000-sphere bed, 1 mm spheres, E = 5e7 Pa, dt = 5 µs,
+# Hertz + history + EPSD2, the parameters of issue 7 (mu_pp = 0.3, was 0.5). Steps: --set time.duration=...
 name: bench_bed40k_run
 contact_model: hertz_mindlin_epsd2
 gravity: [0, 0, -9.81]
@@ -7,7 +7,7 @@ materials:
   zirconia: {youngs_modulus: 5.0e7, poisson_ratio: 0.3, density: 6000}
   al6061: {youngs_modulus: 6.89e10, poisson_ratio: 0.33, density: 2700}
 interactions:
-  - {pair: [zirconia, zirconia], restitution: 0.5, friction: 0.5, rolling_friction: 0.05}
+  - {pair: [zirconia, zirconia], restitution: 0.5, friction: 0.3, rolling_friction: 0.05}   # mu_pp of issue 7
   - {pair: [zirconia, al6061], restitution: 0.65, friction: 0.154, rolling_friction: 0.05}
 time:
   dt: 5.0e-6

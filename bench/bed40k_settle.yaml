@@ -8,7 +8,7 @@ materials:
   zirconia: {youngs_modulus: 5.0e7, poisson_ratio: 0.3, density: 6000}
   al6061: {youngs_modulus: 6.89e10, poisson_ratio: 0.33, density: 2700}
 interactions:
-  - {pair: [zirconia, zirconia], restitution: 0.5, friction: 0.5, rolling_friction: 0.05}
+  - {pair: [zirconia, zirconia], restitution: 0.5, friction: 0.3, rolling_friction: 0.05}   # mu_pp of issue 7
   - {pair: [zirconia, al6061], restitution: 0.65, friction: 0.154, rolling_friction: 0.05}
 time:
   dt: 5.0e-6

@@ -77,3 +77,7 @@ endif()
 # The plotting scripts (matplotlib) on synthetic metrics: every PNG is written and valid.
 add_test(NAME plot_scripts_write_every_png COMMAND ${CMAKE_SOURCE_DIR}/tools/test_plots.sh
   WORKING_DIRECTORY ${CMAKE_SOURCE_DIR})
+
+# The benchmark's bed converter (bench/liggghts/beds.py, issue 7): round trips and carving, no LIGGGHTS.
+add_test(NAME bench_liggghts_beds_converter COMMAND /usr/bin/python3 ${CMAKE_SOURCE_DIR}/bench/liggghts/test_beds.py
+  WORKING_DIRECTORY ${CMAKE_SOURCE_DIR})

@@ -1,19 +1,16 @@
 #!/usr/bin/env bash
 # Benchmark of the step loop on settled beds of 20 000 and 40 000 1 mm spheres (issue 2).
 # Usage: bench/run.sh [THREADS...]   (default: 1 2). Prints particle-steps/s and peak memory.
-# Beds are generated once (a few minutes) and cached in bench/cache/.
+# Beds are generated once (a few minutes) and cached in bench/cache/ (bench/make_beds.sh).
+# The side-by-side comparison with LIGGGHTS (issue 7) is bench/liggghts.sh.
 set -euo pipefail
 cd "$(dirname "$0")/.."
 [ -x build/sandbox ] || { tools/setup_deps.sh; tools/build.sh build Release; }
 mkdir -p bench/cache out/bench
 threads=("$@"); [ ${#threads[@]} -gt 0 ] || threads=(1 2)
 field() { python3 -c "import json,sys; print(json.load(open(sys.argv[1]))[sys.argv[2]])" "$1" "$2"; }
+bench/make_beds.sh 20k 40k   # cached in bench/cache/, remade when the settle scene changes
 for k in 20 40; do
-  if [ ! -s bench/cache/bed${k}k.csv ]; then
-    echo "[bench] generating the ${k}k bed (once)..." >&2
-    build/sandbox run bench/bed${k}k_settle.yaml -o out/bench/settle${k}k --quiet
-    cp out/bench/settle${k}k/particles_final.csv bench/cache/bed${k}k.csv
-  fi
   for t in "${threads[@]}"; do
     o=out/bench/run${k}k_t$t
     build/sandbox run bench/bed${k}k_run.yaml -o "$o" --quiet --set threads=$t

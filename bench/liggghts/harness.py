@@ -26,14 +26,16 @@ BEDS = os.path.join(ROOT, "bench", "liggghts", "beds.py")
 DT = 5.0e-6
 
 # name: (description, our scene, bed csv, half tray x, half tray y, steps, kind)
-# steps: 40 M particle-steps per run (>= 5 s of step loop at up to 8 M particle-steps/s).
+# steps: 24 M particle-steps per run on the beds (a 5 s step loop at 4.8 M particle-steps/s; use
+# --steps-scale 2 on an idle machine, where two threads run faster); (b) costs about 3x more per
+# particle-step in both codes (the turning meshes), so 300 steps (1.5 ms, a tenth of a turn).
 SCENES = {
-    "a20k": ("(a) settled bed, 20 000", "bench/bed20k_run.yaml", "bench/cache/bed20k.csv", 0.025, 0.0175, 2000, "bed"),
-    "a40k": ("(a) settled bed, 40 000; also (c) 40 000", "bench/bed40k_run.yaml", "bench/cache/bed40k.csv", 0.035, 0.025, 1000, "bed"),
+    "a20k": ("(a) settled bed, 20 000", "bench/bed20k_run.yaml", "bench/cache/bed20k.csv", 0.025, 0.0175, 1200, "bed"),
+    "a40k": ("(a) settled bed, 40 000; also (c) 40 000", "bench/bed40k_run.yaml", "bench/cache/bed40k.csv", 0.035, 0.025, 600, "bed"),
     "b40k": ("(b) 40 000 bed, two cutters at 2000 rpm plunging", "bench/cutters40k_run.yaml",
-             "bench/cache/bed40k_cutters.csv", 0.035, 0.025, 1000, "cutters"),
-    "c10k": ("(c) settled bed, 10 000", "bench/bed10k_run.yaml", "bench/cache/bed10k.csv", 0.0175, 0.0125, 4000, "bed"),
-    "c160k": ("(c) settled bed, 160 000 (40k tiled 2 x 2)", "bench/bed160k_run.yaml", "bench/cache/bed160k.csv", 0.07, 0.05, 250, "bed"),
+             "bench/cache/bed40k_cutters.csv", 0.035, 0.025, 300, "cutters"),
+    "c10k": ("(c) settled bed, 10 000", "bench/bed10k_run.yaml", "bench/cache/bed10k.csv", 0.0175, 0.0125, 2400, "bed"),
+    "c160k": ("(c) settled bed, 160 000 (40k tiled 2 x 2)", "bench/bed160k_run.yaml", "bench/cache/bed160k.csv", 0.07, 0.05, 150, "bed"),
 }
 CUTTERS = {"xL": -0.012, "yL": -0.009, "xR": 0.012, "yR": 0.009, "vz": -0.01}
 
@@ -378,7 +380,7 @@ def markdown(rep, scenes):
     t2 = {r["scene"]: r for r in rep["rows"] if r["threads"] == 2}
     L += ["Targets of issue 7:", ""]
     for s in scenes:
-        if SCENES[s][6] == "bed" and not s.startswith("a") or s.startswith("c"):
+        if s[0] not in "ab":  # the targets are for scenes (a) and (b)
             continue
         for tt, rr in ((1, t), (2, t2)):
             if s in rr:

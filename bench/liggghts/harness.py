@@ -28,7 +28,7 @@ DT = 5.0e-6
 # name: (description, our scene, bed csv, half tray x, half tray y, steps, kind)
 # steps: 24 M particle-steps per run on the beds (a 5 s step loop at 4.8 M particle-steps/s; use
 # --steps-scale 2 on an idle machine, where two threads run faster); (b) costs about 3x more per
-# particle-step in both codes (the turning meshes), so 300 steps (1.5 ms, a tenth of a turn).
+# particle-step in both codes (the turning meshes), so 300 steps (1.5 ms, a twentieth of a turn).
 SCENES = {
     "a20k": ("(a) settled bed, 20 000", "bench/bed20k_run.yaml", "bench/cache/bed20k.csv", 0.025, 0.0175, 1200, "bed"),
     "a40k": ("(a) settled bed, 40 000; also (c) 40 000", "bench/bed40k_run.yaml", "bench/cache/bed40k.csv", 0.035, 0.025, 600, "bed"),

@@ -2,13 +2,14 @@
 # Side-by-side benchmark of rasp-dem and LIGGGHTS 3.8.0 on the same scenes (issue 7); docs/performance.md.
 # Usage: bench/liggghts.sh [--repeats N] [--threads "1 2"] [--scenes "a20k a40k b40k c10k c160k"] [--dual-rasp]
 #                          [--steps-scale F]   (F < 1: fewer steps, for trying the harness only)
+#                          [--reuse]   (after an interruption: reuse the complete run folders)
 # One command: installs LIGGGHTS (Debian package liggghts) and the other packages if missing, builds
 # build/sandbox if needed, makes the beds once (bench/make_beds.sh, cached in bench/cache/), then for each
 # scene and thread count runs ours, LIGGGHTS, ours, ... and writes out/bench/liggghts/report.md and .json.
 # With the beds cached the default takes about 15-20 min on 2 cores; --dual-rasp adds about 5 min.
 set -euo pipefail
 cd "$(dirname "$0")/.."
-repeats=3 threads="1 2" scenes="a20k a40k b40k c10k c160k" dual="" scale=1
+repeats=3 threads="1 2" scenes="a20k a40k b40k c10k c160k" dual="" scale=1 reuse=""
 while [ $# -gt 0 ]; do
   case $1 in
     --repeats) repeats=$2; shift 2 ;;
@@ -16,7 +17,8 @@ while [ $# -gt 0 ]; do
     --scenes) scenes=$2; shift 2 ;;
     --dual-rasp) dual=--dual-rasp; shift ;;
     --steps-scale) scale=$2; shift 2 ;;
-    -h|--help) sed -n '2,9p' "$0"; exit 0 ;;
+    --reuse) reuse=--reuse; shift ;;
+    -h|--help) sed -n '2,10p' "$0"; exit 0 ;;
     *) echo "bench/liggghts.sh: unknown option '$1' (see --help)" >&2; exit 2 ;;
   esac
 done
@@ -39,4 +41,4 @@ for s in $scenes; do
 done
 [ ${#beds[@]} -eq 0 ] || bench/make_beds.sh "${beds[@]}"
 exec /usr/bin/python3 bench/liggghts/harness.py --repeats "$repeats" --threads "$threads" --scenes "$scenes" \
-  --steps-scale "$scale" $dual
+  --steps-scale "$scale" $dual $reuse

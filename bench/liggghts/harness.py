@@ -37,6 +37,7 @@ SCENES = {
     "c10k": ("(c) settled bed, 10 000", "bench/bed10k_run.yaml", "bench/cache/bed10k.csv", 0.0175, 0.0125, 2400, "bed"),
     "c160k": ("(c) settled bed, 160 000 (40k tiled 2 x 2)", "bench/bed160k_run.yaml", "bench/cache/bed160k.csv", 0.07, 0.05, 150, "bed"),
 }
+REUSE = False  # --reuse: take a run folder's results instead of running it again (after an interruption)
 CUTTERS = {"xL": -0.012, "yL": -0.009, "xR": 0.012, "yR": 0.009, "vz": -0.01}
 
 # Physics-check tolerances (both codes start from the same bed; the contact models are the same
@@ -97,15 +98,17 @@ def bed_box(hx, hy, kind):
 def ours(scene, threads, rep, out, zc):
     desc, yaml, bed, hx, hy, steps, kind = SCENES[scene]
     d = os.path.join(out, "runs", "%s_t%d_ours_%d" % (scene, threads, rep))
-    shutil.rmtree(d, ignore_errors=True)
-    os.makedirs(d)
+    reuse = REUSE and os.path.exists(os.path.join(d, "summary.json")) and os.path.exists(os.path.join(d, "rss_kib"))
+    if not reuse:
+        shutil.rmtree(d, ignore_errors=True)
+        os.makedirs(d)
     cmd = ["/usr/bin/time", "-f", "%M", "-o", os.path.join(d, "rss_kib"), "build/sandbox", "run", yaml, "-o", d, "--quiet",
            "--set", "threads=%d" % threads, "--set", "time.duration=%.9g" % (steps * DT)]
     if kind == "cutters":
         cmd += ["--set", "tools.5.position=[%.9g, %.9g, %.9g]" % (CUTTERS["xL"], CUTTERS["yL"], zc),
                 "--set", "tools.6.position=[%.9g, %.9g, %.9g]" % (CUTTERS["xR"], CUTTERS["yR"], zc)]
     env = dict(os.environ, OMP_NUM_THREADS=str(threads))
-    wall = run(cmd, d, "sandbox", env)
+    wall = run(cmd, d, "sandbox", env) if not reuse else None
     s = json.load(open(os.path.join(d, "summary.json")))
     if s["steps_this_run"] != steps:
         sys.exit("[bench] %s: our run made %d steps, expected %d (dt or duration mismatch)" % (d, s["steps_this_run"], steps))
@@ -139,8 +142,10 @@ def our_loads(path):
 def liggghts(scene, ranks, rep, out, zc, n0):
     desc, yaml, bed, hx, hy, steps, kind = SCENES[scene]
     d = os.path.join(out, "runs", "%s_t%d_liggghts_%d" % (scene, ranks, rep))
-    shutil.rmtree(d, ignore_errors=True)
-    os.makedirs(d)
+    reuse = REUSE and os.path.exists(os.path.join(d, "final.dump")) and "Loop time" in tail(os.path.join(d, "log.liggghts"), 40)
+    if not reuse:
+        shutil.rmtree(d, ignore_errors=True)
+        os.makedirs(d)
     data = os.path.join(out, "data", scene + ".data")
     lg = os.path.join(d, "log.liggghts")
     v = {"dir": os.path.join(ROOT, "bench", "liggghts"), "data": data, "steps": steps, "dump": os.path.join(d, "final.dump"),
@@ -161,7 +166,7 @@ def liggghts(scene, ranks, rep, out, zc, n0):
         # each rank measures its own peak RSS; the peaks are added (an upper bound of the joint peak)
         wrap = 'exec /usr/bin/time -f %M -o "$0/rss_kib.$OMPI_COMM_WORLD_RANK" liggghts "$@"'
         cmd = ["mpirun", "-np", str(ranks), "sh", "-c", wrap, d, *args]
-    wall = run(cmd, d, "liggghts", env)
+    wall = run(cmd, d, "liggghts", env) if not reuse else None
     text = open(lg).read()
     m = re.findall(r"Loop time of ([0-9.eE+-]+) on (\d+) procs for (\d+) steps with (\d+) atoms", text)
     if not m:
@@ -245,7 +250,10 @@ def main():
     ap.add_argument("--steps-scale", type=float, default=1.0, help="development only: fewer steps")
     ap.add_argument("--dual-rasp", action="store_true")
     ap.add_argument("--out", default="out/bench/liggghts")
+    ap.add_argument("--reuse", action="store_true", help="reuse complete run folders of an interrupted benchmark")
     o = ap.parse_args()
+    global REUSE
+    REUSE = o.reuse
     out = os.path.join(ROOT, o.out)
     os.makedirs(os.path.join(out, "data"), exist_ok=True)
     threads = [int(t) for t in o.threads.split()]
@@ -271,11 +279,14 @@ def main():
             for rep in range(o.repeats):
                 log("%s  %d thread(s)/rank(s)  repeat %d/%d: ours" % (s, t, rep + 1, o.repeats))
                 recs.append(ours(s, t, rep, out, zc))
+                recs[-1]["loadavg_after"] = open("/proc/loadavg").read().split()[:3]
                 log("  ours %s particle-steps/s (loop %.1f s); LIGGGHTS..." % (fmt_rate(recs[-1]["psps"]), recs[-1]["loop_s"]))
                 recs.append(liggghts(s, t, rep, out, zc, n0[s]))
+                recs[-1]["loadavg_after"] = open("/proc/loadavg").read().split()[:3]
                 log("  LIGGGHTS %s particle-steps/s (loop %.1f s)" % (fmt_rate(recs[-1]["psps"]), recs[-1]["loop_s"]))
                 uptimes.append(open("/proc/loadavg").read().split()[:3])
 
+    write_report(o, out, scenes, threads, recs, [], uptimes, t_start)
     dual = []
     if o.dual_rasp:
         for sc in ("scenes/dual_rasp.yaml", "scenes/dual_rasp_preview.yaml"):
@@ -283,7 +294,8 @@ def main():
             shutil.rmtree(d, ignore_errors=True)
             os.makedirs(d)
             # untimed: make sure the bed scene it loads is cached (~/.cache/rasp-dem), as for a user's second run
-            run(["build/sandbox", "run", sc, "-o", d + "_warmup", "--quiet", "--set", "time.duration=1.0e-5"], d, "warmup")
+            run(["build/sandbox", "run", sc, "-o", d + "_warmup", "--quiet", "--set", "time.duration=1.0e-5",
+                 "--set", "metrics.window.stop=1.0e-5"], d, "warmup")
             shutil.rmtree(d + "_warmup", ignore_errors=True)
             log("timing %s (whole run, as `build/sandbox run %s`)..." % (sc, sc))
             wall = run(["build/sandbox", "run", sc, "-o", d, "--quiet"], d, "sandbox")
@@ -293,7 +305,10 @@ def main():
                          "psps": s["particle_steps_per_second"], "peak_memory_mib": s["peak_memory_mib"]})
             uptimes.append(open("/proc/loadavg").read().split()[:3])
 
-    # --- summary ---
+    write_report(o, out, scenes, threads, recs, dual, uptimes, t_start, final=True)
+
+
+def write_report(o, out, scenes, threads, recs, dual, uptimes, t_start, final=False):
     rows, checks = [], {}
     for s in scenes:
         kind = SCENES[s][6]
@@ -326,16 +341,19 @@ def main():
                 m_hi = hi[code + "_bytes_per_particle"] * hi["particles"]
                 slope["%s_t%d" % (code, t)] = (m_hi - m_lo) / (hi["particles"] - lo["particles"])
     report = {"date_utc": time.strftime("%Y-%m-%d %H:%M:%S", time.gmtime(t_start)), "duration_s": time.time() - t_start,
-              "repeats": o.repeats, "threads": threads, "steps_scale": o.steps_scale, "cpu": cpu_name(), "nproc": os.cpu_count(),
+              "repeats": o.repeats, "threads": threads, "reused_runs": o.reuse, "steps_scale": o.steps_scale, "cpu": cpu_name(), "nproc": os.cpu_count(),
               "load_averages_during_run": uptimes, "rows": rows, "scaling_2_over_1": scaling, "marginal_bytes_per_particle": slope,
               "physics_checks": checks, "tolerances": TOL, "dual_rasp": dual, "runs": recs}
     md = markdown(report, scenes)
+    if o.reuse:
+        md = md.replace("\n\nStep-loop", "\n\n(--reuse: run folders of an earlier, interrupted benchmark were reused; the load averages above are\nthose of this invocation, not of the reused runs.)\n\nStep-loop", 1)
     for name, text in (("report.json", json.dumps(report, indent=2) + "\n"), ("report.md", md)):
         p = os.path.join(out, name)
         with open(p + ".tmp", "w") as f:
             f.write(text)
         os.replace(p + ".tmp", p)
-    print(md)
+    if final:
+        print(md)
     log("wrote %s/report.md and report.json (%.0f s)" % (o.out, time.time() - t_start))
 
 

@@ -6,7 +6,8 @@
 # One command: installs LIGGGHTS (Debian package liggghts) and the other packages if missing, builds
 # build/sandbox if needed, makes the beds once (bench/make_beds.sh, cached in bench/cache/), then for each
 # scene and thread count runs ours, LIGGGHTS, ours, ... and writes out/bench/liggghts/report.md and .json.
-# With the beds cached the default takes about 15-20 min on 2 cores; --dual-rasp adds about 5 min.
+# With the beds cached the default took 17 min on the 2-core VM under load (the first time add ~15 min
+# for the beds); --dual-rasp adds the two Dual-Rasp runs (~4 min idle) and, once, the settling of their bed.
 set -euo pipefail
 cd "$(dirname "$0")/.."
 repeats=3 threads="1 2" scenes="a20k a40k b40k c10k c160k" dual="" scale=1 reuse=""

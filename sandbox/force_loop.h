@@ -5,12 +5,12 @@
 // Order within a step is fixed (LAMMPS granular style): for each contact, normal → tangential → rolling
 // inside the kernel; particle pairs first, then particle–tool contacts, then gathering per particle.
 //
-// Determinism: pair forces are summed in fixed blocks of particles whose size depends only on the
-// particle count (see computePairForces), with the cross-block terms gathered in ascending entry order.
-// No atomics, no order that depends on threads: results are bit-identical for any thread count.
+// Determinism: a particle's force is (its partner-side terms in ascending entry order) + (its own row
+// terms in row order). One thread applies Newton's third law directly, which produces exactly that
+// order; several threads write the partner side to per-entry slots and gather them. No atomics, no
+// order that depends on threads: results are bit-identical for any thread count.
 #include <omp.h>
 
-#include <algorithm>
 #include <vector>
 
 #include "contact_models/contact_types.h"
@@ -20,10 +20,10 @@
 
 namespace rasp {
 
-/// What one neighbour-list entry does to its partner j when j is in another block (48 bytes), indexed
-/// by entry. (Storing the slots in reverse-index order, so the gather reads them contiguously, made the
-/// 20k-bed benchmark 7 % slower when every entry had a slot: the scattered stores cost more than the
-/// scattered loads they replace.)
+/// Result slot of one neighbour-list entry.
+/// What one neighbour-list entry does to its partner j (48 bytes). (Storing the slots in reverse-index
+/// order, so the gather reads them contiguously, made the 20k-bed benchmark 7 % slower: the scattered
+/// stores cost more than the scattered loads they replace.)
 struct PairSlot {
     Vec3 force;    ///< on j [N]
     Vec3 torque;   ///< on j [N·m]
@@ -85,24 +85,16 @@ void computePairForces(World& w, NeighborList& nl, ForceScratch& s) {
         return true;
     };
 
-    // Fixed blocks of particles (NeighborList::blockSize, a function of n only). A block is processed
-    // by one thread, rows ascending: the partner side of an entry whose partner lies in the same block
-    // is added to it directly (Newton's third law), of an entry that leaves the block it goes to a
-    // per-entry slot, gathered afterwards. So particle p's total is, for any thread count,
-    //   (Σ in-block partner-side terms, ascending rows, from zero) + (Σ own row terms, from zero)
-    //   + (Σ cross-block slots, ascending entries, from zero).
-    // With particles in spatial order (spatial_order.h) about a tenth of the entries cross a block.
-    const int B = nl.blockSize;
-    const int nBlocks = n > 0 ? (n + B - 1) / B : 0;
-    s.slots.resize(nl.entries());
-    PairSlot* __restrict slots = s.slots.data();
-    auto block = [&](int b) __attribute__((always_inline)) {
-        const int lo = b * B, hi = std::min(n, lo + B);
-        for (int i = lo; i < hi; ++i) {
+    // Both paths give the same bits: particle p's total is (Σ partner-side terms over its reverse
+    // entries in ascending entry order, from zero) + (Σ its own row terms in row order, from zero).
+    if (n < kParallelMin || omp_get_max_threads() == 1) {
+        // One thread: Newton's third law applied directly. Rows are visited in ascending i and every
+        // partner j > i, so p's reverse entries arrive in ascending entry order before its own row.
+        for (int i = 0; i < n; ++i) {
             force[i].setZero();
             torque[i].setZero();
         }
-        for (int i = lo; i < hi; ++i) {
+        for (int i = 0; i < n; ++i) {
             Vec3 fi = Vec3::Zero(), ti = Vec3::Zero();
             ContactForce f;
             for (int k = rowStart[i]; k < rowStart[i + 1]; ++k) {
@@ -110,42 +102,47 @@ void computePairForces(World& w, NeighborList& nl, ForceScratch& s) {
                 if (!contact(i, j, k, f)) continue;
                 fi += f.force;
                 ti += f.torqueI;
-                if (j < hi) {
-                    force[j] += -f.force;
-                    torque[j] += f.torqueJ;
-                } else {
-                    slots[k] = {-f.force, f.torqueJ};
-                }
+                force[j] += -f.force;
+                torque[j] += f.torqueJ;
             }
             force[i] += fi;
             torque[i] += ti;
         }
-    };
-    const int* __restrict crossStart = nl.crossStart.data();
-    const int* __restrict crossEntry = nl.crossEntry.data();
-    auto gather = [&](int p) __attribute__((always_inline)) {
-        if (crossStart[p] == crossStart[p + 1]) return;
-        Vec3 f = Vec3::Zero(), t = Vec3::Zero();
-        for (int r = crossStart[p]; r < crossStart[p + 1]; ++r) {
-            const int k = crossEntry[r];
-            if (!touching[k]) continue;  // open this step: its slot holds an old value
-            f += slots[k].force;
-            t += slots[k].torque;
-        }
-        force[p] += f;
-        torque[p] += t;
-    };
-    if (n < kParallelMin || omp_get_max_threads() == 1) {
-        for (int b = 0; b < nBlocks; ++b) block(b);
-        for (int p = 0; p < n; ++p) gather(p);
         return;
     }
-#pragma omp parallel
-    {
-#pragma omp for schedule(dynamic, 1)
-        for (int b = 0; b < nBlocks; ++b) block(b);
-#pragma omp for schedule(static)
-        for (int p = 0; p < n; ++p) gather(p);
+
+    // Threads: each row writes its own sums and, per entry, the partner side to a slot; a second pass
+    // gathers the slots per particle.
+    s.slots.resize(nl.entries());
+    PairSlot* __restrict slots = s.slots.data();
+#pragma omp parallel for schedule(dynamic, 512)
+    for (int i = 0; i < n; ++i) {
+        Vec3 fi = Vec3::Zero(), ti = Vec3::Zero();
+        ContactForce f;
+        for (int k = rowStart[i]; k < rowStart[i + 1]; ++k) {
+            if (!contact(i, partner[k], k, f)) {
+                slots[k] = {Vec3::Zero(), Vec3::Zero()};
+                continue;
+            }
+            fi += f.force;
+            ti += f.torqueI;
+            slots[k] = {-f.force, f.torqueJ};
+        }
+        force[i] = fi;
+        torque[i] = ti;
+    }
+    const int* __restrict revStart = nl.revStart.data();
+    const int* __restrict revEntry = nl.revEntry.data();
+#pragma omp parallel for schedule(static)
+    for (int p = 0; p < n; ++p) {
+        Vec3 f = Vec3::Zero(), t = Vec3::Zero();
+        for (int r = revStart[p]; r < revStart[p + 1]; ++r) {
+            const PairSlot& sl = slots[revEntry[r]];
+            f += sl.force;
+            t += sl.torque;
+        }
+        force[p] = f + force[p];
+        torque[p] = t + torque[p];
     }
 }
 

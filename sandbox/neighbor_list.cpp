@@ -17,29 +17,6 @@ bool NeighborList::needsRebuild(const std::vector<Vec3>& x) const {
     return particleLoopAny(int(n), [&](int i) { return (x[i] - xAtBuild[i]).squaredNorm() > lim2; });
 }
 
-int NeighborList::blockSizeFor(int n) { return std::clamp(n / 32, 512, 4096); }
-
-void NeighborList::indexBlocks() {
-    const int n = int(rowStart.size()) - 1;
-    blockSize = blockSizeFor(std::max(n, 0));
-    crossStart.assign(size_t(std::max(n, 0)) + 1, 0);
-    if (n <= 0) {
-        crossEntry.clear();
-        return;
-    }
-    // Counting sort by partner of the entries that leave their row's block; ascending k per partner.
-    auto crosses = [&](int i, int k) { return partner[k] / blockSize != i / blockSize; };
-    for (int i = 0; i < n; ++i)
-        for (int k = rowStart[i]; k < rowStart[i + 1]; ++k)
-            if (crosses(i, k)) crossStart[partner[k] + 1]++;
-    for (int p = 0; p < n; ++p) crossStart[p + 1] += crossStart[p];
-    crossEntry.resize(size_t(crossStart[n]));
-    std::vector<int> fill(crossStart.begin(), crossStart.end() - 1);
-    for (int i = 0; i < n; ++i)
-        for (int k = rowStart[i]; k < rowStart[i + 1]; ++k)
-            if (crosses(i, k)) crossEntry[fill[partner[k]]++] = k;
-}
-
 namespace {
 inline uint64_t cellHash(int64_t ix, int64_t iy, int64_t iz) {
     // Large primes (Teschner et al. 2003, "Optimized spatial hashing for collision detection").
@@ -145,7 +122,16 @@ void NeighborList::build(const std::vector<Vec3>& x, const std::vector<double>& 
     history.swap(newHistory);
     touching.swap(newTouching);
 
-    indexBlocks();
+    // Reverse index (counting sort by partner, entries ascending).
+    const int m = int(partner.size());
+    revStart.assign(n + 1, 0);
+    for (int k = 0; k < m; ++k) revStart[partner[k] + 1]++;
+    for (int j = 0; j < n; ++j) revStart[j + 1] += revStart[j];
+    revEntry.resize(m);
+    {
+        std::vector<int> fill(revStart.begin(), revStart.end() - 1);
+        for (int k = 0; k < m; ++k) revEntry[fill[partner[k]]++] = k;
+    }
     xAtBuild = x;
     ++builds;
 }

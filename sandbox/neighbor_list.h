@@ -36,24 +36,14 @@ public:
     std::vector<int> partner;
     std::vector<ContactHistory> history;   ///< per entry
     std::vector<char> touching;            ///< per entry: in contact at the last force evaluation
-    // Fixed blocks of particles for the force loop (force_loop.h): block of i = i / blockSize. The size
-    // depends only on the particle count, never on the thread count, so the force sums are the same bits
-    // for any number of threads.
-    int blockSize = 0;
-    // Cross-block index: for particle p, the entries k whose row lies in another block than p (so
-    // partner[k] == p and k's row < p's block start), ascending k: crossEntry[crossStart[p] .. crossStart[p+1]).
-    std::vector<int> crossStart;
-    std::vector<int> crossEntry;
+    // Reverse index: for particle j, the entries k with partner[k] == j, ascending k.
+    std::vector<int> revStart;
+    std::vector<int> revEntry;
 
     std::vector<Vec3> xAtBuild;            ///< positions when last built (restart stores them)
     long long builds = 0;
 
     size_t entries() const { return partner.size(); }
-
-    /// The block size for n particles: about n/32 (enough blocks to balance two threads), 512–4096.
-    static int blockSizeFor(int n);
-    /// Recomputes blockSize and the cross-block index from rowStart and partner (build, restart load).
-    void indexBlocks();
 
 private:
     double skin_ = 0;

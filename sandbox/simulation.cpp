@@ -247,8 +247,7 @@ double Simulation::elasticEnergy() const {
 // ---- restart ---------------------------------------------------------------------------------------
 
 namespace {
-// Version 2: the neighbour list's derived block index is rebuilt on load instead of stored.
-constexpr char kMagic[8] = {'R', 'A', 'S', 'P', 'R', 'S', 'T', '2'};
+constexpr char kMagic[8] = {'R', 'A', 'S', 'P', 'R', 'S', 'T', '1'};
 
 }  // namespace
 
@@ -269,7 +268,7 @@ void Simulation::saveRestart(const std::string& path, const std::string& observe
     for (const Tool& t : w.tools) { o.pod(t.force); o.pod(t.torque); }
     const NeighborList& nl = neighbors_;
     o.vec(nl.rowStart); o.vec(nl.partner); o.vec(nl.history); o.vec(nl.touching);
-    o.vec(nl.xAtBuild);
+    o.vec(nl.revStart); o.vec(nl.revEntry); o.vec(nl.xAtBuild);
     o.pod(nl.builds);
     o.str(observerBlob);
     writeFileAtomic(path, o.buf);
@@ -277,10 +276,6 @@ void Simulation::saveRestart(const std::string& path, const std::string& observe
 
 std::string Simulation::loadRestart(const std::string& path) {
     const std::string buf = readWholeFile(path);
-    if (buf.size() >= 8 && std::memcmp(buf.data(), kMagic, 7) == 0 && buf[7] != kMagic[7])
-        throw InputError("restart file '" + path + "' has restart format " + std::string(1, buf[7]) +
-                         "; this build reads format " + std::string(1, kMagic[7]) +
-                         " (written by another rasp-dem version): rerun the scene from the start");
     if (buf.size() < 8 || std::memcmp(buf.data(), kMagic, 8) != 0)
         throw InputError("'" + path + "' is not a rasp-dem restart file");
     BlobReader in(buf, "restart file '" + path + "'", 8);
@@ -311,8 +306,7 @@ std::string Simulation::loadRestart(const std::string& path) {
     for (Tool& t : w.tools) { in.pod(t.force); in.pod(t.torque); }
     NeighborList& nl = neighbors_;
     in.vec(nl.rowStart); in.vec(nl.partner); in.vec(nl.history); in.vec(nl.touching);
-    in.vec(nl.xAtBuild);
-    nl.indexBlocks();
+    in.vec(nl.revStart); in.vec(nl.revEntry); in.vec(nl.xAtBuild);
     in.pod(nl.builds);
     std::string blob;
     in.str(blob);

@@ -42,8 +42,7 @@ struct Clump {
 };
 
 struct World {
-    // Particles (SoA). Index = id. Fill and file groups are stored in spatial (Morton) order when the world
-    // is built (spatial_order.h); after that particles are never reordered or deleted.
+    // Particles (SoA). Index = id; particles are never reordered or deleted.
     std::vector<Vec3> x, v, omega;     ///< position [m], velocity [m/s], angular velocity [rad/s]
     std::vector<Vec3> force, torque;   ///< accumulated this step [N], [N·m]
     std::vector<double> radius;        ///< [m]

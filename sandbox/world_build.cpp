@@ -10,7 +10,6 @@
 #include "sandbox/errors.h"
 #include "sandbox/mesh_collider.h"
 #include "sandbox/mesh_import.h"
-#include "sandbox/spatial_order.h"
 #include "sandbox/tri_mesh.h"
 
 namespace rasp {
@@ -38,24 +37,6 @@ void addParticle(World& w, const ParticleEntry& e, int mat, int clump) {
     w.invInertia.push_back(1.0 / (0.4 * m * e.radius * e.radius));  // solid sphere I = 2/5 m r²
     w.material.push_back(uint16_t(mat));
     w.clump.push_back(clump);
-}
-
-/// Reorders particles [begin, end) so that position begin + k holds the particle order[k] (spatial_order.h).
-/// Only the arrays that exist while the world is being built are touched; no clump member is in range.
-void permuteParticles(World& w, size_t begin, const std::vector<size_t>& order) {
-    auto apply = [&](auto& a) {
-        auto copy = a;
-        for (size_t k = 0; k < order.size(); ++k) a[begin + k] = copy[order[k]];
-    };
-    apply(w.x); apply(w.v); apply(w.omega); apply(w.radius); apply(w.mass); apply(w.effMass);
-    apply(w.invMass); apply(w.invInertia); apply(w.material); apply(w.clump);
-}
-
-/// Stores the group's particles [begin, w.size()) in Morton order of diameter-sized cells.
-void orderSpatially(World& w, size_t begin) {
-    double rMax = 0;
-    for (size_t i = begin; i < w.size(); ++i) rMax = std::max(rMax, w.radius[i]);
-    permuteParticles(w, begin, mortonOrder(w.x, begin, w.size(), 2.0 * rMax));
 }
 
 void truncateParticles(World& w, size_t n) {
@@ -361,21 +342,14 @@ World buildWorld(const Scene& s) {
                 for (const std::string& name : d.carveTools)
                     for (const Tool& t : w.tools)
                         if (t.def.name == name) carve.push_back(&t);
-                const size_t begin = w.size();
                 for (const ParticleEntry& e : readParticleCsv(d.file)) {
                     bool removed = false;
                     for (const Tool* t : carve) removed = removed || insideSweptTool(*t, e.position, e.radius);
                     if (!removed) addParticle(w, e, mat, -1);
                 }
-                orderSpatially(w, begin);
                 break;
             }
-            case ParticleGroupDef::Kind::Fill: {
-                const size_t begin = w.size();
-                fillBox(w, s, d, mat, g);
-                orderSpatially(w, begin);
-                break;
-            }
+            case ParticleGroupDef::Kind::Fill: fillBox(w, s, d, mat, g); break;
         }
     }
     const size_t n = w.size();

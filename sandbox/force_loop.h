@@ -5,60 +5,102 @@
 // Order within a step is fixed (LAMMPS granular style): for each contact, normal → tangential → rolling
 // inside the kernel; particle pairs first, then particle–tool contacts, then gathering per particle.
 //
-// Determinism: a particle's force is (its partner-side terms in ascending entry order) + (its own row
-// terms in row order). One thread applies Newton's third law directly, which produces exactly that
-// order; several threads write the partner side to per-entry slots and gather them. No atomics, no
-// order that depends on threads: results are bit-identical for any thread count.
+// Determinism: a particle's force is its own row's terms (in row order) followed by its partner-side
+// terms in descending row order (computePairForces). Threads take contiguous row ranges and apply
+// Newton's third law directly inside their range; only contacts that cross a range boundary are
+// deferred, and added afterwards in the order one thread would have added them. No atomics, no order
+// that depends on threads: results are bit-identical for any thread count.
 #include <omp.h>
 
+#include <algorithm>
 #include <vector>
 
 #include "contact_models/contact_types.h"
 #include "sandbox/mesh_collider.h"
 #include "sandbox/neighbor_list.h"
+#include "sandbox/parallel_loop.h"
 #include "sandbox/world.h"
 
 namespace rasp {
 
-/// Result slot of one neighbour-list entry.
-/// What one neighbour-list entry does to its partner j (48 bytes). (Storing the slots in reverse-index
-/// order, so the gather reads them contiguously, made the 20k-bed benchmark 7 % slower: the scattered
-/// stores cost more than the scattered loads they replace.)
-struct PairSlot {
+/// What a contact whose partner lies in another thread's row range does to that partner.
+struct CrossTerm {
+    int partner;   ///< j
     Vec3 force;    ///< on j [N]
     Vec3 torque;   ///< on j [N·m]
 };
 
+/// Per-thread scratch of the tool loop, so that the per-particle body allocates nothing in the steady
+/// state.
+struct ToolScratch {
+    std::vector<TriangleHit> hits;
+    std::vector<ToolContact> fresh;
+    std::vector<char> used;
+};
+
+/// Reaction load of one block of particles on one tool.
+struct ToolLoad {
+    Vec3 force = Vec3::Zero();   ///< [N]
+    Vec3 torque = Vec3::Zero();  ///< about the tool's moment point [N·m]
+};
+
+/// Particles per block of the tool reaction-load sum (fixed, so the sum is thread-count independent).
+constexpr int kToolLoadBlock = 1024;
+
 /// Scratch memory reused across steps.
 struct ForceScratch {
-    std::vector<PairSlot> slots;
+    std::vector<std::vector<CrossTerm>> crossing;  ///< per pair-loop thread, in visiting order
+    std::vector<ToolScratch> toolScratch;          ///< per tool-loop thread
+    std::vector<ToolLoad> blockLoads;              ///< [block][tool]
     std::vector<Aabb> toolBoxes;     ///< world AABB of each mesh tool this step
     std::vector<Vec3> planeNormals;  ///< world normal of each plane tool this step
 };
 
+/// The arrays the pair loop reads and writes, as raw pointers.
+struct PairArrays {
+    const Vec3* x;
+    const Vec3* v;
+    const Vec3* om;
+    const double* rad;
+    const double* invM;
+    const uint16_t* mat;
+    const PairCoeffs* pairs;
+    int nMat;
+    double dt;
+    const int* rowStart;
+    const int* partner;
+    char* touching;
+    ContactHistory* hist;
+    Vec3* force;
+    Vec3* torque;
+};
+
+/// Rows [lo, hi) from the top down, each row's entries from its last (canonical order:
+/// computePairForces). Partners j ≥ hi go to cross.
+/// A function of its own with the pointers copied into locals: locals whose address is never taken
+/// stay in registers, whereas pointers reached through a closure or a shared OpenMP struct are
+/// reloaded after every store through `touching` (a char, which may alias anything) — measured: the
+/// base pointers were reloaded for every contact.
 template <class Model>
-void computePairForces(World& w, NeighborList& nl, ForceScratch& s) {
-    const int n = int(w.size());
-    const double dt = w.dt;
-    // Raw pointers: the compiler cannot prove that the stores below (history, slots, flags) leave the
-    // vectors' internals alone, and would reload every data pointer for every contact.
-    const Vec3* __restrict x = w.x.data();
-    const Vec3* __restrict v = w.v.data();
-    const Vec3* __restrict om = w.omega.data();
-    const double* __restrict rad = w.radius.data();
-    const double* __restrict invM = w.invEffMass.data();
-    const uint16_t* __restrict mat = w.material.data();
-    const PairCoeffs* __restrict pairs = w.pairs.data();
-    const int nMat = w.nMaterials;
-    const int* __restrict rowStart = nl.rowStart.data();
-    const int* __restrict partner = nl.partner.data();
-    char* __restrict touching = nl.touching.data();
-    ContactHistory* __restrict hist = nl.history.data();
-    Vec3* __restrict force = w.force.data();
-    Vec3* __restrict torque = w.torque.data();
+void pairRows(const PairArrays& arrays, int lo, int hi, std::vector<CrossTerm>& cross) {
+    const Vec3* __restrict x = arrays.x;
+    const Vec3* __restrict v = arrays.v;
+    const Vec3* __restrict om = arrays.om;
+    const double* __restrict rad = arrays.rad;
+    const double* __restrict invM = arrays.invM;
+    const uint16_t* __restrict mat = arrays.mat;
+    const PairCoeffs* __restrict pairs = arrays.pairs;
+    const int nMat = arrays.nMat;
+    const double dt = arrays.dt;
+    const int* __restrict rowStart = arrays.rowStart;
+    const int* __restrict partner = arrays.partner;
+    char* __restrict touching = arrays.touching;
+    ContactHistory* __restrict hist = arrays.hist;
+    Vec3* __restrict force = arrays.force;
+    Vec3* __restrict torque = arrays.torque;
 
     /// The contact of entry k (i, j); false if open.
-    auto contact = [&](int i, int j, int k, ContactForce& f) __attribute__((always_inline)) {
+    auto contact = [=](int i, int j, int k, ContactForce& f) __attribute__((always_inline)) {
         const Vec3 d = x[i] - x[j];
         const double ri = rad[i], rj = rad[j];
         const double rsum = ri + rj;
@@ -85,64 +127,68 @@ void computePairForces(World& w, NeighborList& nl, ForceScratch& s) {
         return true;
     };
 
-    // Both paths give the same bits: particle p's total is (Σ partner-side terms over its reverse
-    // entries in ascending entry order, from zero) + (Σ its own row terms in row order, from zero).
-    if (n < kParallelMin || omp_get_max_threads() == 1) {
-        // One thread: Newton's third law applied directly. Rows are visited in ascending i and every
-        // partner j > i, so p's reverse entries arrive in ascending entry order before its own row.
-        for (int i = 0; i < n; ++i) {
-            force[i].setZero();
-            torque[i].setZero();
-        }
-        for (int i = 0; i < n; ++i) {
-            Vec3 fi = Vec3::Zero(), ti = Vec3::Zero();
-            ContactForce f;
-            for (int k = rowStart[i]; k < rowStart[i + 1]; ++k) {
-                const int j = partner[k];
-                if (!contact(i, j, k, f)) continue;
-                fi += f.force;
-                ti += f.torqueI;
-                force[j] += -f.force;
-                torque[j] += f.torqueJ;
-            }
-            force[i] += fi;
-            torque[i] += ti;
-        }
-        return;
-    }
-
-    // Threads: each row writes its own sums and, per entry, the partner side to a slot; a second pass
-    // gathers the slots per particle.
-    s.slots.resize(nl.entries());
-    PairSlot* __restrict slots = s.slots.data();
-#pragma omp parallel for schedule(dynamic, 512)
-    for (int i = 0; i < n; ++i) {
+    cross.clear();
+    for (int i = hi - 1; i >= lo; --i) {
         Vec3 fi = Vec3::Zero(), ti = Vec3::Zero();
         ContactForce f;
-        for (int k = rowStart[i]; k < rowStart[i + 1]; ++k) {
-            if (!contact(i, partner[k], k, f)) {
-                slots[k] = {Vec3::Zero(), Vec3::Zero()};
-                continue;
-            }
+        // Entries from the last down too: the whole pass then streams through the entry arrays (history:
+        // 64 bytes per entry) in one direction. Ascending entries within descending rows was 15 %
+        // slower on the 40k bed, one thread (the prefetcher loses a zigzag stream).
+        for (int k = rowStart[i + 1] - 1; k >= rowStart[i]; --k) {
+            const int j = partner[k];
+            if (!contact(i, j, k, f)) continue;
             fi += f.force;
             ti += f.torqueI;
-            slots[k] = {-f.force, f.torqueJ};
+            if (j < hi) {
+                force[j] += -f.force;
+                torque[j] += f.torqueJ;
+            } else {
+                cross.push_back({j, -f.force, f.torqueJ});
+            }
         }
         force[i] = fi;
         torque[i] = ti;
     }
-    const int* __restrict revStart = nl.revStart.data();
-    const int* __restrict revEntry = nl.revEntry.data();
-#pragma omp parallel for schedule(static)
-    for (int p = 0; p < n; ++p) {
-        Vec3 f = Vec3::Zero(), t = Vec3::Zero();
-        for (int r = revStart[p]; r < revStart[p + 1]; ++r) {
-            const PairSlot& sl = slots[revEntry[r]];
-            f += sl.force;
-            t += sl.torque;
-        }
-        force[p] = f + force[p];
-        torque[p] = t + torque[p];
+}
+
+template <class Model>
+void computePairForces(World& w, NeighborList& nl, ForceScratch& s) {
+    const int n = int(w.size());
+    const PairArrays arrays{w.x.data(),        w.v.data(),         w.omega.data(),    w.radius.data(),
+                            w.invEffMass.data(), w.material.data(), w.pairs.data(),    w.nMaterials,
+                            w.dt,              nl.rowStart.data(), nl.partner.data(), nl.touching.data(),
+                            nl.history.data(), w.force.data(),     w.torque.data()};
+    // Canonical order, the same bits for any thread count: particle p's total is its own row's sum (in
+    // descending entry order, from zero), then the partner-side terms of the rows i < p that list it, in DESCENDING
+    // i. Rows are visited from the last to the first, so when row p is reached no other row has
+    // touched p yet (only rows i < p list p) and its sum is stored, not added; every later row adds
+    // its partner side directly (Newton's third law). Each thread takes its owned row range
+    // (parallel_loop.h: the same particles it integrates), from its top row down. A thread writes only
+    // forces of particles in its own range; a contact whose partner lies above the range (a "crossing"
+    // entry, only near the range boundaries of a spatially ordered bed) goes to the thread's crossing
+    // list, in visiting order. After one barrier each thread adds the lists of the threads below it,
+    // nearest first: these rows lie below all of its own rows, so this continues p's descending-i order
+    // exactly as one thread would.
+    const int maxThreads = (n < kParallelMin) ? 1 : std::max(1, omp_get_max_threads());
+    if (int(s.crossing.size()) < maxThreads) s.crossing.resize(size_t(maxThreads));
+    if (maxThreads == 1) {
+        pairRows<Model>(arrays, 0, n, s.crossing[0]);
+        return;
+    }
+    Vec3* __restrict force = w.force.data();
+    Vec3* __restrict torque = w.torque.data();
+#pragma omp parallel num_threads(maxThreads)
+    {
+        const int T = omp_get_num_threads(), t = omp_get_thread_num();
+        const int lo = ownedBegin(n, t, T), hi = ownedBegin(n, t + 1, T);
+        pairRows<Model>(arrays, lo, hi, s.crossing[size_t(t)]);
+#pragma omp barrier
+        for (int u = t - 1; u >= 0; --u)
+            for (const CrossTerm& c : s.crossing[size_t(u)])
+                if (c.partner >= lo && c.partner < hi) {
+                    force[c.partner] += c.force;
+                    torque[c.partner] += c.torque;
+                }
     }
 }
 
@@ -188,13 +234,7 @@ void computeToolForces(World& w, ForceScratch& s) {
         }
     }
     const double dt = w.dt;
-    // Per-thread scratch, so that the per-particle body allocates nothing in the steady state.
-    struct Scratch {
-        std::vector<TriangleHit> hits;
-        std::vector<ToolContact> fresh;
-        std::vector<char> used;
-    };
-    auto particle = [&](int i, Scratch& sc) {
+    auto particle = [&](int i, ToolScratch& sc) {
         std::vector<TriangleHit>& hits = sc.hits;
         std::vector<ToolContact>& fresh = sc.fresh;
         std::vector<char>& used = sc.used;
@@ -283,30 +323,49 @@ void computeToolForces(World& w, ForceScratch& s) {
             old = fresh;
         }
     };
+    // Reaction loads: each block of kToolLoadBlock particles is summed in particle order from zero, then
+    // the blocks in order, so the loads do not depend on the thread count.
+    const int nBlocks = (n + kToolLoadBlock - 1) / kToolLoadBlock;
+    s.blockLoads.assign(size_t(nBlocks) * size_t(nt), ToolLoad{});
+    auto blockLoad = [&](int b) {
+        ToolLoad* out = s.blockLoads.data() + size_t(b) * size_t(nt);
+        const int end = std::min(n, (b + 1) * kToolLoadBlock);
+        for (int i = b * kToolLoadBlock; i < end; ++i)
+            for (const ToolContact& c : w.toolContacts[i]) {
+                ToolLoad& l = out[c.tool];
+                l.force -= c.force;
+                l.torque += (c.point - w.tools[c.tool].momentPoint()).cross(-c.force) + c.couple;
+            }
+    };
     // Below kParallelMin no OpenMP construct is entered at all: even a serialised region's work-sharing
     // barriers cost futex system calls (≈ 10 µs per step, measured on the one-particle drop simulator).
-    if (n < kParallelMin) {
-        Scratch sc;
-        for (int i = 0; i < n; ++i) particle(i, sc);
+    const int maxThreads = (n < kParallelMin) ? 1 : std::max(1, omp_get_max_threads());
+    if (int(s.toolScratch.size()) < maxThreads) s.toolScratch.resize(size_t(maxThreads));
+    if (maxThreads == 1) {
+        for (int i = 0; i < n; ++i) particle(i, s.toolScratch[0]);
+        for (int b = 0; b < nBlocks; ++b) blockLoad(b);
     } else {
-#pragma omp parallel
+#pragma omp parallel num_threads(maxThreads)
         {
-            Scratch sc;
-#pragma omp for schedule(dynamic, 256)
-            for (int i = 0; i < n; ++i) particle(i, sc);
+            // The owned share of each thread (parallel_loop.h); so are the blocks, nearly.
+            const int T = omp_get_num_threads(), t = omp_get_thread_num();
+            ToolScratch& sc = s.toolScratch[size_t(t)];
+            const int hi = ownedBegin(n, t + 1, T);
+            for (int i = ownedBegin(n, t, T); i < hi; ++i) particle(i, sc);
+#pragma omp barrier
+            const int bHi = ownedBegin(nBlocks, t + 1, T);
+            for (int b = ownedBegin(nBlocks, t, T); b < bHi; ++b) blockLoad(b);
         }
     }
-    // Reaction loads, summed in particle order.
-    for (Tool& tool : w.tools) {
+    for (int t = 0; t < nt; ++t) {
+        Tool& tool = w.tools[t];
         tool.force.setZero();
         tool.torque.setZero();
-    }
-    for (int i = 0; i < n; ++i)
-        for (const ToolContact& c : w.toolContacts[i]) {
-            Tool& tool = w.tools[c.tool];
-            tool.force -= c.force;
-            tool.torque += (c.point - tool.momentPoint()).cross(-c.force) + c.couple;
+        for (int b = 0; b < nBlocks; ++b) {
+            tool.force += s.blockLoads[size_t(b) * size_t(nt) + size_t(t)].force;
+            tool.torque += s.blockLoads[size_t(b) * size_t(nt) + size_t(t)].torque;
         }
+    }
 }
 
 }  // namespace rasp

@@ -81,4 +81,4 @@ add_test(NAME plot_scripts_write_every_png COMMAND ${CMAKE_SOURCE_DIR}/tools/tes
 # The benchmark's bed converter (bench/liggghts/beds.py, issue 7): round trips and carving, no LIGGGHTS.
 add_test(NAME bench_liggghts_beds_converter COMMAND /usr/bin/python3 ${CMAKE_SOURCE_DIR}/bench/liggghts/test_beds.py
   WORKING_DIRECTORY ${CMAKE_SOURCE_DIR})
-set_source_files_properties(${CMAKE_SOURCE_DIR}/contact_models/registry.cpp PROPERTIES COMPILE_OPTIONS "-fno-math-errno")
+set_source_files_properties(${CMAKE_SOURCE_DIR}/contact_models/registry.cpp PROPERTIES COMPILE_OPTIONS "-fno-math-errno;-march=x86-64-v3")

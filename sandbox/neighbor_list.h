@@ -13,6 +13,7 @@
 #include <vector>
 
 #include "contact_models/contact_types.h"
+#include "sandbox/parallel_loop.h"
 #include "sandbox/types.h"
 
 namespace rasp {
@@ -41,6 +42,7 @@ public:
     std::vector<int> revEntry;
 
     std::vector<Vec3> xAtBuild;            ///< positions when last built (restart stores them)
+    Partition partition;                   ///< the threads' shares of the particles (not stored)
     long long builds = 0;
 
     size_t entries() const { return partner.size(); }

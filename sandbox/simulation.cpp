@@ -72,14 +72,16 @@ void Simulation::computeForces() {
     rebuildDue_ = false;
     model_->pairForces(w, neighbors_, scratch_);
     model_->toolForces(w, scratch_);
+    neighbors_.partition.rebalance();
     const int n = int(w.size());
     particleLoop(n, [&](int i) {
         if (w.clump[i] < 0) w.force[i] += w.mass[i] * w.gravity;
-    });
+    }, &neighbors_.partition);
     if (w.fluid) {
         // Drag on every sphere (clump members too: their forces are summed into the clump below).
         const FluidDef fluid = *w.fluid;
-        particleLoop(n, [&](int i) { w.force[i] += sphereDragForce(fluid, w.radius[i], w.v[i]); });
+        particleLoop(n, [&](int i) { w.force[i] += sphereDragForce(fluid, w.radius[i], w.v[i]); },
+                     &neighbors_.partition);
     }
     for (Clump& c : w.clumps) {
         c.force = c.mass * w.gravity;
@@ -98,7 +100,7 @@ void Simulation::kick(double h) {
         if (w.clump[i] >= 0) return;
         w.v[i] += h * w.invMass[i] * w.force[i];
         w.omega[i] += h * w.invInertia[i] * w.torque[i];
-    });
+    }, &neighbors_.partition);
     for (Clump& c : w.clumps) {
         c.v += (h / c.mass) * c.force;
         c.angularMomentum += h * c.torque;
@@ -147,7 +149,7 @@ void Simulation::kickDrift(double h, double dt) {
             w.omega[i] += h * w.invInertia[i] * w.torque[i];
             w.x[i] += dt * w.v[i];
             return haveList && (w.x[i] - neighbors_.xAtBuild[i]).squaredNorm() > lim2;
-        }))
+        }, &neighbors_.partition))
         moved = 1;
     for (Clump& c : w.clumps) {
         c.v += (h / c.mass) * c.force;

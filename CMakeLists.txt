@@ -38,6 +38,26 @@ endif()
 
 add_compile_options(-Wall -Wextra)
 
+# The force loops (contact_models/registry.cpp instantiates sandbox/force_loop.h) without errno for
+# square roots (GCC otherwise tests every argument and keeps a call to the library's sqrt on a cold
+# path) and, when the build machine has them, with AVX2 and FMA (x86-64-v3): the 40k bed on one thread,
+# alternated runs, 5.11 -> 5.24 M particle-steps/s (docs/performance.md). The binary then needs such a
+# machine; it is built where it runs (README). Fused multiply-adds change round-off, not the equations,
+# and a given build is still bit-for-bit repeatable for any thread count.
+include(CheckCXXSourceRuns)
+option(RASP_X86_64_V3 "Compile the force loops for x86-64-v3 (AVX2, FMA) if the build machine has it" ON)
+set(RASP_FORCE_LOOP_FLAGS -fno-math-errno)
+if(RASP_X86_64_V3)
+  set(CMAKE_REQUIRED_FLAGS "-march=x86-64-v3")
+  check_cxx_source_runs("int main() { __builtin_cpu_init(); return __builtin_cpu_supports(\"avx2\") && __builtin_cpu_supports(\"fma\") ? 0 : 1; }"
+    RASP_HOST_HAS_X86_64_V3)
+  unset(CMAKE_REQUIRED_FLAGS)
+  if(RASP_HOST_HAS_X86_64_V3)
+    list(APPEND RASP_FORCE_LOOP_FLAGS -march=x86-64-v3)
+  endif()
+endif()
+set_source_files_properties(${CMAKE_SOURCE_DIR}/contact_models/registry.cpp PROPERTIES COMPILE_OPTIONS "${RASP_FORCE_LOOP_FLAGS}")
+
 file(GLOB CONTACT_MODEL_SOURCES CONFIGURE_DEPENDS ${CMAKE_SOURCE_DIR}/contact_models/*.cpp)
 file(GLOB SANDBOX_SOURCES CONFIGURE_DEPENDS ${CMAKE_SOURCE_DIR}/sandbox/*.cpp)
 list(REMOVE_ITEM SANDBOX_SOURCES ${CMAKE_SOURCE_DIR}/sandbox/main.cpp)
@@ -81,4 +101,3 @@ add_test(NAME plot_scripts_write_every_png COMMAND ${CMAKE_SOURCE_DIR}/tools/tes
 # The benchmark's bed converter (bench/liggghts/beds.py, issue 7): round trips and carving, no LIGGGHTS.
 add_test(NAME bench_liggghts_beds_converter COMMAND /usr/bin/python3 ${CMAKE_SOURCE_DIR}/bench/liggghts/test_beds.py
   WORKING_DIRECTORY ${CMAKE_SOURCE_DIR})
-set_source_files_properties(${CMAKE_SOURCE_DIR}/contact_models/registry.cpp PROPERTIES COMPILE_OPTIONS "-fno-math-errno;-march=x86-64-v3")

@@ -49,7 +49,6 @@ template <bool kRolling>
 
 struct HertzMindlinEpsd2 {
     static constexpr const char* name = "hertz_mindlin_epsd2";
-    static constexpr bool kBatchRolling = true;  ///< has the four-lane form batch::compute<true>
     [[gnu::always_inline]] static inline ContactForce compute(const PairCoeffs& p, const ContactGeometry& g,
                                                               double dt, ContactHistory& h) {
         return hertzMindlinContact<true>(p, g, dt, h);

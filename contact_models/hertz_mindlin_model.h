@@ -6,7 +6,6 @@ namespace rasp {
 
 struct HertzMindlin {
     static constexpr const char* name = "hertz_mindlin";
-    static constexpr bool kBatchRolling = false;  ///< has the four-lane form batch::compute<false>
     [[gnu::always_inline]] static inline ContactForce compute(const PairCoeffs& p, const ContactGeometry& g,
                                                               double dt, ContactHistory& h) {
         return hertzMindlinContact<false>(p, g, dt, h);

@@ -13,12 +13,9 @@
 #include <omp.h>
 
 #include <algorithm>
-#include <cstring>
-#include <type_traits>
 #include <vector>
 
 #include "contact_models/contact_types.h"
-#include "contact_models/hertz_mindlin_batch.h"
 #include "sandbox/mesh_collider.h"
 #include "sandbox/neighbor_list.h"
 #include "sandbox/parallel_loop.h"
@@ -50,30 +47,10 @@ struct ToolLoad {
 /// Particles per block of the tool reaction-load sum (fixed, so the sum is thread-count independent).
 constexpr int kToolLoadBlock = 1024;
 
-/// Per-thread scratch of the batched pair loop: the touching contacts of one block of rows (structure of
-/// arrays) and their forces, out[c · capacity + b] for the nine components c (force, torque on i,
-/// torque on j).
-struct BatchScratch {
-    std::vector<int> i, j, k;
-    std::vector<double> dist2;
-    std::vector<double> out;
-    size_t capacity = 0;
-    void reserve(size_t n) {
-        if (n <= capacity) return;
-        capacity = n + 64;
-        i.resize(capacity);
-        j.resize(capacity);
-        k.resize(capacity);
-        dist2.resize(capacity);
-        out.resize(9 * capacity);
-    }
-};
-
 /// Scratch memory reused across steps.
 struct ForceScratch {
     std::vector<std::vector<CrossTerm>> crossing;  ///< per pair-loop thread, in visiting order
     std::vector<ToolScratch> toolScratch;          ///< per tool-loop thread
-    std::vector<BatchScratch> batch;               ///< per pair-loop thread
     std::vector<ToolLoad> blockLoads;              ///< [block][tool]
     Partition* partition = nullptr;                ///< the pair loop's shares, for the tool loop
     std::vector<Aabb> toolBoxes;     ///< world AABB of each mesh tool this step
@@ -175,232 +152,6 @@ void pairRows(const PairArrays& arrays, int lo, int hi, std::vector<CrossTerm>& 
     }
 }
 
-/// Models with a four-lane form (contact_models/hertz_mindlin_batch.h) declare kBatchRolling.
-template <class Model, class = void>
-struct HasBatch : std::false_type {};
-template <class Model>
-struct HasBatch<Model, std::void_t<decltype(Model::kBatchRolling)>> : std::true_type {};
-
-/// pairRows with the kernel evaluated four contacts at a time: same contacts, same canonical order of
-/// the sums, each contact's arithmetic that of the scalar kernel lane by lane (round-off may differ
-/// from the scalar path by contraction into fused multiply-adds; the path a contact takes depends only
-/// on its pair's coefficients, so results are still the same for any thread count). Blocks of rows
-/// are scanned (distance test, history reset of new contacts), their touching contacts computed, and
-/// the rows replayed in order to apply the forces. Pairs with velocity-dependent restitution use the
-/// scalar kernel inside the same scheme.
-template <class Model>
-void pairRowsBatch(const PairArrays& arrays, int lo, int hi, std::vector<CrossTerm>& cross, BatchScratch& bs) {
-    using namespace batch;
-    const Vec3* __restrict x = arrays.x;
-    const Vec3* __restrict v = arrays.v;
-    const Vec3* __restrict om = arrays.om;
-    const double* __restrict rad = arrays.rad;
-    const double* __restrict invM = arrays.invM;
-    const uint16_t* __restrict mat = arrays.mat;
-    const PairCoeffs* __restrict pairs = arrays.pairs;
-    const int nMat = arrays.nMat;
-    const double dt = arrays.dt;
-    const int* __restrict rowStart = arrays.rowStart;
-    const int* __restrict partner = arrays.partner;
-    char* __restrict touching = arrays.touching;
-    ContactHistory* __restrict hist = arrays.hist;
-    Vec3* __restrict force = arrays.force;
-    Vec3* __restrict torque = arrays.torque;
-    constexpr int kBlock = 64;  // touching contacts per block (plus the last row's)
-
-    cross.clear();
-    int i = hi - 1;
-    while (i >= lo) {
-        const int top = i;
-        // Scan rows top, top − 1, … until the block holds kBlock contacts.
-        int nb = 0;
-        while (i >= lo && nb < kBlock) {
-            const int k0 = rowStart[i], k1 = rowStart[i + 1];
-            bs.reserve(size_t(nb + (k1 - k0) + kLanes));
-            int* __restrict bi = bs.i.data();
-            int* __restrict bj = bs.j.data();
-            int* __restrict bk = bs.k.data();
-            double* __restrict bd = bs.dist2.data();
-            const Vec3 xi = x[i];
-            const double ri = rad[i];
-            for (int k = k1 - 1; k >= k0; --k) {
-                const int j = partner[k];
-                const double rsum = ri + rad[j];
-                const double dist2 = (xi - x[j]).squaredNorm();
-                if (dist2 >= rsum * rsum) {
-                    touching[k] = 0;  // contact open: history is dropped
-                    continue;
-                }
-                if (!touching[k]) {
-                    hist[k] = ContactHistory{};
-                    touching[k] = 1;
-                }
-                bi[nb] = i;
-                bj[nb] = j;
-                bk[nb] = k;
-                bd[nb] = dist2;
-                ++nb;
-            }
-            --i;
-        }
-        const int* __restrict bi = bs.i.data();
-        const int* __restrict bj = bs.j.data();
-        const int* __restrict bk = bs.k.data();
-        double* __restrict bd = bs.dist2.data();
-        double* __restrict out = bs.out.data();
-        const size_t cap = bs.capacity;
-        // A last partial group repeats the block's last contact: computed from the same inputs, its
-        // history is written once (only real lanes write), its outputs land past nb (unused).
-        for (int l = nb; l < nb + kLanes && nb > 0; ++l) {
-            bs.i[size_t(l)] = bi[nb - 1];
-            bs.j[size_t(l)] = bj[nb - 1];
-            bs.k[size_t(l)] = bk[nb - 1];
-            bd[l] = bd[nb - 1];
-        }
-        for (int g0 = 0; g0 < nb; g0 += kLanes) {
-            const int* I = bi + g0;
-            const int* J = bj + g0;
-            const int* K = bk + g0;
-            const PairCoeffs* pc[kLanes];
-            for (int l = 0; l < kLanes; ++l) pc[l] = &pairs[size_t(mat[I[l]]) * nMat + mat[J[l]]];
-            // Each input vector built from four scalars in registers (building it through memory, lane
-            // by lane, stalls store-to-load forwarding once per vector).
-            auto gather = [&](auto f) __attribute__((always_inline)) { return vd{f(0), f(1), f(2), f(3)}; };
-            auto load = [](const double* p) __attribute__((always_inline)) {
-                vd r;
-                std::memcpy(&r, p, sizeof r);
-                return r;
-            };
-            auto store = [](double* p, vd a) __attribute__((always_inline)) { std::memcpy(p, &a, sizeof a); };
-            Lanes L;
-            const vd dist2 = load(bd + g0);
-            const vd ri = gather([&](int l) { return rad[I[l]]; });
-            const vd rj = gather([&](int l) { return rad[J[l]]; });
-            const vd invMsum = gather([&](int l) { return invM[I[l]]; }) + gather([&](int l) { return invM[J[l]]; });
-            const V3 xi{gather([&](int l) { return x[I[l]].x(); }), gather([&](int l) { return x[I[l]].y(); }),
-                        gather([&](int l) { return x[I[l]].z(); })};
-            const V3 xj{gather([&](int l) { return x[J[l]].x(); }), gather([&](int l) { return x[J[l]].y(); }),
-                        gather([&](int l) { return x[J[l]].z(); })};
-            const V3 vi{gather([&](int l) { return v[I[l]].x(); }), gather([&](int l) { return v[I[l]].y(); }),
-                        gather([&](int l) { return v[I[l]].z(); })};
-            const V3 vj{gather([&](int l) { return v[J[l]].x(); }), gather([&](int l) { return v[J[l]].y(); }),
-                        gather([&](int l) { return v[J[l]].z(); })};
-            const V3 oi{gather([&](int l) { return om[I[l]].x(); }), gather([&](int l) { return om[I[l]].y(); }),
-                        gather([&](int l) { return om[I[l]].z(); })};
-            const V3 oj{gather([&](int l) { return om[J[l]].x(); }), gather([&](int l) { return om[J[l]].y(); }),
-                        gather([&](int l) { return om[J[l]].z(); })};
-            L.shear = {gather([&](int l) { return hist[K[l]].shear.x(); }),
-                       gather([&](int l) { return hist[K[l]].shear.y(); }),
-                       gather([&](int l) { return hist[K[l]].shear.z(); })};
-            if (Model::kBatchRolling)
-                L.rolling = {gather([&](int l) { return hist[K[l]].rolling.x(); }),
-                             gather([&](int l) { return hist[K[l]].rolling.y(); }),
-                             gather([&](int l) { return hist[K[l]].rolling.z(); })};
-            L.slip = gather([&](int l) { return hist[K[l]].slip; });
-            if (pc[0] == pc[1] && pc[0] == pc[2] && pc[0] == pc[3]) {
-                const PairCoeffs& p = *pc[0];
-                L.eStar = splat(p.eStar); L.gStar = splat(p.gStar); L.dampFactor = splat(p.dampFactor);
-                L.tangentDampRatio = splat(p.tangentDampRatio); L.friction = splat(p.friction);
-                L.kineticFriction = splat(p.kineticFriction); L.invWeakeningDistance = splat(p.invWeakeningDistance);
-                L.rollingFriction = splat(p.rollingFriction); L.cohesionEnergyDensity = splat(p.cohesionEnergyDensity);
-            } else {
-                L.eStar = gather([&](int l) { return pc[l]->eStar; });
-                L.gStar = gather([&](int l) { return pc[l]->gStar; });
-                L.dampFactor = gather([&](int l) { return pc[l]->dampFactor; });
-                L.tangentDampRatio = gather([&](int l) { return pc[l]->tangentDampRatio; });
-                L.friction = gather([&](int l) { return pc[l]->friction; });
-                L.kineticFriction = gather([&](int l) { return pc[l]->kineticFriction; });
-                L.invWeakeningDistance = gather([&](int l) { return pc[l]->invWeakeningDistance; });
-                L.rollingFriction = gather([&](int l) { return pc[l]->rollingFriction; });
-                L.cohesionEnergyDensity = gather([&](int l) { return pc[l]->cohesionEnergyDensity; });
-            }
-            // Geometry, as the scalar loop (pairRows).
-            const vd dist = vsqrt(dist2);
-            const vd inv = 1.0 / dist;
-            const vd rsum = ri + rj;
-            L.normal = (xi - xj) * inv;
-            L.overlap = rsum - dist;
-            L.rEff = ri * rj / rsum;
-            L.mEff = 1.0 / invMsum;
-            L.leverI = ri - 0.5 * L.overlap;
-            L.leverJ = rj - 0.5 * L.overlap;
-            L.vRel = (vi - vj) - batch::cross(L.leverI * oi + L.leverJ * oj, L.normal);
-            L.omegaRel = oi - oj;
-            compute<Model::kBatchRolling>(L, dt);
-            store(out + 0 * cap + size_t(g0), L.force.x);
-            store(out + 1 * cap + size_t(g0), L.force.y);
-            store(out + 2 * cap + size_t(g0), L.force.z);
-            store(out + 3 * cap + size_t(g0), L.torqueI.x);
-            store(out + 4 * cap + size_t(g0), L.torqueI.y);
-            store(out + 5 * cap + size_t(g0), L.torqueI.z);
-            store(out + 6 * cap + size_t(g0), L.torqueJ.x);
-            store(out + 7 * cap + size_t(g0), L.torqueJ.y);
-            store(out + 8 * cap + size_t(g0), L.torqueJ.z);
-            const int real = std::min(kLanes, nb - g0);
-            for (int l = 0; l < real; ++l) {
-                const PairCoeffs& p = *pc[l];
-                ContactHistory& h = hist[K[l]];
-                if (p.yieldVelocity <= 0) {
-                    h.shear = Vec3(L.shear.x[l], L.shear.y[l], L.shear.z[l]);
-                    if (Model::kBatchRolling) h.rolling = Vec3(L.rolling.x[l], L.rolling.y[l], L.rolling.z[l]);
-                    h.slip = L.slip[l];
-                    continue;
-                }
-                // Velocity-dependent restitution: the scalar kernel (its dashpot comes from a table).
-                const int ii = I[l], jj = J[l];
-                const double r1 = rad[ii], r2 = rad[jj], rs = r1 + r2;
-                const double dd = std::sqrt(bd[g0 + l]);
-                ContactGeometry g;
-                g.normal = (x[ii] - x[jj]) * (1.0 / dd);
-                g.overlap = rs - dd;
-                g.rEff = r1 * r2 / rs;
-                g.mEff = 1.0 / (invM[ii] + invM[jj]);
-                g.leverI = r1 - 0.5 * g.overlap;
-                g.leverJ = r2 - 0.5 * g.overlap;
-                g.vRel = v[ii] - v[jj] - (g.leverI * om[ii] + g.leverJ * om[jj]).cross(g.normal);
-                g.omegaRel = om[ii] - om[jj];
-                const ContactForce f = Model::compute(p, g, dt, h);
-                const size_t c = size_t(g0 + l);
-                out[0 * cap + c] = f.force.x(); out[1 * cap + c] = f.force.y(); out[2 * cap + c] = f.force.z();
-                out[3 * cap + c] = f.torqueI.x(); out[4 * cap + c] = f.torqueI.y(); out[5 * cap + c] = f.torqueI.z();
-                out[6 * cap + c] = f.torqueJ.x(); out[7 * cap + c] = f.torqueJ.y(); out[8 * cap + c] = f.torqueJ.z();
-            }
-        }
-        // Replay the block's rows in the canonical order (pairRows).
-        size_t b = 0;
-        for (int r = top; r > i; --r) {
-            Vec3 fi = Vec3::Zero(), ti = Vec3::Zero();
-            for (int k = rowStart[r + 1] - 1; k >= rowStart[r]; --k) {
-                if (!touching[k]) continue;
-                const Vec3 f(out[b], out[cap + b], out[2 * cap + b]);
-                const Vec3 tI(out[3 * cap + b], out[4 * cap + b], out[5 * cap + b]);
-                const Vec3 tJ(out[6 * cap + b], out[7 * cap + b], out[8 * cap + b]);
-                ++b;
-                const int j = partner[k];
-                fi += f;
-                ti += tI;
-                if (j < hi) {
-                    force[j] += -f;
-                    torque[j] += tJ;
-                } else {
-                    cross.push_back({j, -f, tJ});
-                }
-            }
-            force[r] = fi;
-            torque[r] = ti;
-        }
-    }
-}
-
-/// The pair loop of one thread: batched if the model has a four-lane form.
-template <class Model>
-void pairRowsAny(const PairArrays& arrays, int lo, int hi, std::vector<CrossTerm>& cross, BatchScratch& bs) {
-    if constexpr (HasBatch<Model>::value)
-        pairRowsBatch<Model>(arrays, lo, hi, cross, bs);
-    else
-        pairRows<Model>(arrays, lo, hi, cross);
-}
-
 template <class Model>
 void computePairForces(World& w, NeighborList& nl, ForceScratch& s) {
     const int n = int(w.size());
@@ -421,11 +172,10 @@ void computePairForces(World& w, NeighborList& nl, ForceScratch& s) {
     // exactly as one thread would.
     const int maxThreads = (n < kParallelMin) ? 1 : std::max(1, omp_get_max_threads());
     if (int(s.crossing.size()) < maxThreads) s.crossing.resize(size_t(maxThreads));
-    if (int(s.batch.size()) < maxThreads) s.batch.resize(size_t(maxThreads));
     s.partition = &nl.partition;
     nl.partition.prepare(n, maxThreads);
     if (maxThreads == 1) {
-        pairRowsAny<Model>(arrays, 0, n, s.crossing[0], s.batch[0]);
+        pairRows<Model>(arrays, 0, n, s.crossing[0]);
         return;
     }
     Vec3* __restrict force = w.force.data();
@@ -435,7 +185,7 @@ void computePairForces(World& w, NeighborList& nl, ForceScratch& s) {
         const int T = omp_get_num_threads(), t = omp_get_thread_num();
         const int lo = nl.partition.begin(n, t, T), hi = nl.partition.begin(n, t + 1, T);
         const double t0 = omp_get_wtime();
-        pairRowsAny<Model>(arrays, lo, hi, s.crossing[size_t(t)], s.batch[size_t(t)]);
+        pairRows<Model>(arrays, lo, hi, s.crossing[size_t(t)]);
         if (T == maxThreads) nl.partition.addBusy(t, omp_get_wtime() - t0);
 #pragma omp barrier
         for (int u = t - 1; u >= 0; --u)

@@ -3,10 +3,10 @@
 // or indirect call per contact. contact_models/registry.cpp instantiates them once per model.
 //
 // Order within a step is fixed (LAMMPS granular style): for each contact, normal → tangential → rolling
-// inside the kernel; particle pairs first, then particle–tool contacts, then gathering per particle.
+// inside the kernel; particle pairs first, then particle–tool contacts.
 //
-// Determinism: a particle's force is its own row's terms (in row order) followed by its partner-side
-// terms in descending row order (computePairForces). Threads take contiguous row ranges and apply
+// Determinism: a particle's force is its own row's terms (last entry first) followed by its
+// partner-side terms in descending row order (computePairForces). Threads take contiguous row ranges and apply
 // Newton's third law directly inside their range; only contacts that cross a range boundary are
 // deferred, and added afterwards in the order one thread would have added them. No atomics, no order
 // that depends on threads: results are bit-identical for any thread count.
@@ -47,10 +47,23 @@ struct ToolLoad {
 /// Particles per block of the tool reaction-load sum (fixed, so the sum is thread-count independent).
 constexpr int kToolLoadBlock = 1024;
 
+/// What the pair loop reads of one particle, packed (96 bytes): one stream through memory per side of a
+/// contact instead of six (x, v, ω, radius, 1/m*, material).
+struct PairState {
+    Vec3 x;              ///< position [m]
+    double radius;       ///< [m]
+    Vec3 v;              ///< velocity [m/s]
+    double invEffMass;   ///< 1/m* contribution [1/kg]
+    Vec3 omega;          ///< angular velocity [rad/s]
+    int32_t material;
+    int32_t unused;
+};
+
 /// Scratch memory reused across steps.
 struct ForceScratch {
     std::vector<std::vector<CrossTerm>> crossing;  ///< per pair-loop thread, in visiting order
     std::vector<ToolScratch> toolScratch;          ///< per tool-loop thread
+    std::vector<PairState> state;                  ///< the pair loop's packed copy of the particles
     std::vector<ToolLoad> blockLoads;              ///< [block][tool]
     Partition* partition = nullptr;                ///< the pair loop's shares, for the tool loop
     std::vector<Aabb> toolBoxes;     ///< world AABB of each mesh tool this step
@@ -59,12 +72,7 @@ struct ForceScratch {
 
 /// The arrays the pair loop reads and writes, as raw pointers.
 struct PairArrays {
-    const Vec3* x;
-    const Vec3* v;
-    const Vec3* om;
-    const double* rad;
-    const double* invM;
-    const uint16_t* mat;
+    const PairState* ps;
     const PairCoeffs* pairs;
     int nMat;
     double dt;
@@ -84,12 +92,7 @@ struct PairArrays {
 /// base pointers were reloaded for every contact.
 template <class Model>
 void pairRows(const PairArrays& arrays, int lo, int hi, std::vector<CrossTerm>& cross) {
-    const Vec3* __restrict x = arrays.x;
-    const Vec3* __restrict v = arrays.v;
-    const Vec3* __restrict om = arrays.om;
-    const double* __restrict rad = arrays.rad;
-    const double* __restrict invM = arrays.invM;
-    const uint16_t* __restrict mat = arrays.mat;
+    const PairState* __restrict ps = arrays.ps;
     const PairCoeffs* __restrict pairs = arrays.pairs;
     const int nMat = arrays.nMat;
     const double dt = arrays.dt;
@@ -102,8 +105,10 @@ void pairRows(const PairArrays& arrays, int lo, int hi, std::vector<CrossTerm>& 
 
     /// The contact of entry k (i, j); false if open.
     auto contact = [=](int i, int j, int k, ContactForce& f) __attribute__((always_inline)) {
-        const Vec3 d = x[i] - x[j];
-        const double ri = rad[i], rj = rad[j];
+        const PairState& a = ps[i];
+        const PairState& b = ps[j];
+        const Vec3 d = a.x - b.x;
+        const double ri = a.radius, rj = b.radius;
         const double rsum = ri + rj;
         const double dist2 = d.squaredNorm();
         if (dist2 >= rsum * rsum) {
@@ -119,12 +124,12 @@ void pairRows(const PairArrays& arrays, int lo, int hi, std::vector<CrossTerm>& 
         g.normal = d * (1.0 / dist);
         g.overlap = rsum - dist;
         g.rEff = ri * rj / rsum;
-        g.mEff = 1.0 / (invM[i] + invM[j]);
+        g.mEff = 1.0 / (a.invEffMass + b.invEffMass);
         g.leverI = ri - 0.5 * g.overlap;  // c = r − δ/2 (physics.md §1)
         g.leverJ = rj - 0.5 * g.overlap;
-        g.vRel = v[i] - v[j] - (g.leverI * om[i] + g.leverJ * om[j]).cross(g.normal);
-        g.omegaRel = om[i] - om[j];
-        f = Model::compute(pairs[size_t(mat[i]) * nMat + mat[j]], g, dt, hist[k]);
+        g.vRel = a.v - b.v - (g.leverI * a.omega + g.leverJ * b.omega).cross(g.normal);
+        g.omegaRel = a.omega - b.omega;
+        f = Model::compute(pairs[size_t(a.material) * nMat + size_t(b.material)], g, dt, hist[k]);
         return true;
     };
 
@@ -155,10 +160,15 @@ void pairRows(const PairArrays& arrays, int lo, int hi, std::vector<CrossTerm>& 
 template <class Model>
 void computePairForces(World& w, NeighborList& nl, ForceScratch& s) {
     const int n = int(w.size());
-    const PairArrays arrays{w.x.data(),        w.v.data(),         w.omega.data(),    w.radius.data(),
-                            w.invEffMass.data(), w.material.data(), w.pairs.data(),    w.nMaterials,
-                            w.dt,              nl.rowStart.data(), nl.partner.data(), nl.touching.data(),
-                            nl.history.data(), w.force.data(),     w.torque.data()};
+    if (s.state.size() < size_t(n)) s.state.resize(size_t(n));
+    PairState* __restrict state = s.state.data();
+    const PairArrays arrays{state,              w.pairs.data(),     w.nMaterials,         w.dt,
+                            nl.rowStart.data(), nl.partner.data(),  nl.touching.data(),   nl.history.data(),
+                            w.force.data(),     w.torque.data()};
+    auto pack = [&](int lo, int hi) {
+        for (int i = lo; i < hi; ++i)
+            state[i] = {w.x[i], w.radius[i], w.v[i], w.invEffMass[i], w.omega[i], int32_t(w.material[i]), 0};
+    };
     // Canonical order, the same bits for any thread count: particle p's total is its own row's sum (in
     // descending entry order, from zero), then the partner-side terms of the rows i < p that list it, in DESCENDING
     // i. Rows are visited from the last to the first, so when row p is reached no other row has
@@ -175,6 +185,7 @@ void computePairForces(World& w, NeighborList& nl, ForceScratch& s) {
     s.partition = &nl.partition;
     nl.partition.prepare(n, maxThreads);
     if (maxThreads == 1) {
+        pack(0, n);
         pairRows<Model>(arrays, 0, n, s.crossing[0]);
         return;
     }
@@ -184,9 +195,14 @@ void computePairForces(World& w, NeighborList& nl, ForceScratch& s) {
     {
         const int T = omp_get_num_threads(), t = omp_get_thread_num();
         const int lo = nl.partition.begin(n, t, T), hi = nl.partition.begin(n, t + 1, T);
-        const double t0 = omp_get_wtime();
+        double t0 = omp_get_wtime();
+        pack(lo, hi);
+        double busy = omp_get_wtime() - t0;
+#pragma omp barrier
+        t0 = omp_get_wtime();
         pairRows<Model>(arrays, lo, hi, s.crossing[size_t(t)]);
-        if (T == maxThreads) nl.partition.addBusy(t, omp_get_wtime() - t0);
+        busy += omp_get_wtime() - t0;
+        if (T == maxThreads) nl.partition.addBusy(t, busy);
 #pragma omp barrier
         for (int u = t - 1; u >= 0; --u)
             for (const CrossTerm& c : s.crossing[size_t(u)])

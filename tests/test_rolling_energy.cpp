@@ -160,8 +160,8 @@ TEST_CASE("Energy: elastic frictionless gas of 1000 spheres in a box conserves k
 }
 
 // Determinism — the engine is designed to give bit-identical results for repeated runs and for any
-// OpenMP thread count (force_loop.h: per-entry force slots gathered in a fixed order, sorted neighbour
-// rows, no atomics). Scene: 2500 polydisperse spheres (R 0.8–1.2 mm, solid fraction ≈ 0.35, random
+// OpenMP thread count (force_loop.h: sorted neighbour rows, one canonical summation order whatever the
+// threads' shares, range-crossing contacts added after a barrier in that order, no atomics). Scene: 2500 polydisperse spheres (R 0.8–1.2 mm, solid fraction ≈ 0.35, random
 // velocities ≤ 1 m/s and spins ≤ 170 rad/s) in a 30 × 30 mm box of 5 planes, gravity, friction and EPSD2
 // rolling resistance, 250 steps (150 with RASP_TEST_QUICK=1). The particle count is above kParallelMin
 // (2048, sandbox/types.h): smaller scenes run every loop on one thread, which would make the thread-count

@@ -255,30 +255,32 @@ void computeToolForces(World& w, ForceScratch& s) {
         }
     }
     const double dt = w.dt;
+    // Fast reject, before the per-particle body is entered: most particles touch no tool (on the 20k
+    // bed 88 % of particle-steps), and entering the body costs more than this test.
+    auto nearAnyTool = [&](int i) __attribute__((always_inline)) {
+        const Vec3 xi = w.x[i];
+        const double ri = w.radius[i];
+        for (int t = 0; t < nt; ++t) {
+            const Tool& tool = w.tools[t];
+            if (tool.collider) {
+                const Aabb& b = s.toolBoxes[t];
+                const Vec3 r = Vec3::Constant(ri);
+                if (((xi - r).array() <= b.hi.array()).all() && ((xi + r).array() >= b.lo.array()).all() &&
+                    (!tool.hasEnvelope || tool.nearEnvelope(xi, ri)))
+                    return true;
+            } else {
+                const double dist = (xi - tool.pose.origin).dot(s.planeNormals[t]);
+                if (dist < ri && dist > -ri) return true;
+            }
+        }
+        return false;
+    };
     auto particle = [&](int i, ToolScratch& sc) {
         std::vector<TriangleHit>& hits = sc.hits;
         std::vector<ToolContact>& fresh = sc.fresh;
         std::vector<char>& used = sc.used;
         {
             std::vector<ToolContact>& old = w.toolContacts[i];
-            if (old.empty()) {
-                // Fast reject before any work: most particles touch no tool.
-                bool any = false;
-                for (int t = 0; t < nt && !any; ++t) {
-                    const Tool& tool = w.tools[t];
-                    if (tool.collider) {
-                        const Aabb& b = s.toolBoxes[t];
-                        const Vec3 r = Vec3::Constant(w.radius[i]);
-                        any = ((w.x[i] - r).array() <= b.hi.array()).all() &&
-                              ((w.x[i] + r).array() >= b.lo.array()).all() &&
-                              (!tool.hasEnvelope || tool.nearEnvelope(w.x[i], w.radius[i]));
-                    } else {
-                        const double dist = (w.x[i] - tool.pose.origin).dot(s.planeNormals[t]);
-                        any = dist < w.radius[i] && dist > -w.radius[i];
-                    }
-                }
-                if (!any) return;
-            }
             fresh.clear();
             used.assign(old.size(), 0);
             const Vec3 xi = w.x[i];
@@ -341,7 +343,7 @@ void computeToolForces(World& w, ForceScratch& s) {
                     fresh.push_back(c);
                 }
             }
-            old = fresh;
+            old.swap(fresh);  // the scratch takes the old buffer: no copy, no allocation once warm
         }
     };
     // Reaction loads: each block of kToolLoadBlock particles is summed in particle order from zero, then
@@ -363,7 +365,8 @@ void computeToolForces(World& w, ForceScratch& s) {
     const int maxThreads = (n < kParallelMin) ? 1 : std::max(1, omp_get_max_threads());
     if (int(s.toolScratch.size()) < maxThreads) s.toolScratch.resize(size_t(maxThreads));
     if (maxThreads == 1) {
-        for (int i = 0; i < n; ++i) particle(i, s.toolScratch[0]);
+        for (int i = 0; i < n; ++i)
+            if (!w.toolContacts[i].empty() || nearAnyTool(i)) particle(i, s.toolScratch[0]);
         for (int b = 0; b < nBlocks; ++b) blockLoad(b);
     } else {
 #pragma omp parallel num_threads(maxThreads)
@@ -375,7 +378,8 @@ void computeToolForces(World& w, ForceScratch& s) {
             Partition& part = s.partition ? *s.partition : none;
             const int hi = part.begin(n, t + 1, T);
             const double t0 = omp_get_wtime();
-            for (int i = part.begin(n, t, T); i < hi; ++i) particle(i, sc);
+            for (int i = part.begin(n, t, T); i < hi; ++i)
+                if (!w.toolContacts[i].empty() || nearAnyTool(i)) particle(i, sc);
             if (int(part.busy.size()) == T) part.addBusy(t, omp_get_wtime() - t0);
 #pragma omp barrier
             const int bHi = ownedBegin(nBlocks, t + 1, T);

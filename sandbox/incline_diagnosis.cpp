@@ -11,6 +11,7 @@
 #include <map>
 #include <thread>
 
+#include "sandbox/diagnosis_report.h"
 #include "sandbox/errors.h"
 #include "sandbox/incline_simulator.h"
 #include "sandbox/model_selection.h"
@@ -443,14 +444,7 @@ Json diagnoseIncline(const Measurement& m, const DiagnoseSettings& settings) {
     out["noise_source"] = noiseSource;
     double sseAll = 0, nAllRes = 0;
     for (const auto& f : baseAll) { sseAll += f.sse; nAllRes += f.n; }
-    Json b = Json::object();
-    b["rmse"] = std::sqrt(sseAll / nAllRes);
-    b["chi2"] = chi2All;
-    b["dof"] = dofAll;
-    b["chi2_per_dof"] = chi2All / dofAll;
-    b["chi2_quantile_0999"] = chi2Quantile(dofAll, kConsistencyQuantile);
-    b["train_bic"] = baseScore.bic();
-    b["heldout_chi2_per_dof"] = baseScore.chi2Test / baseScore.dofTest;
+    Json b = baselineJson(baseScore, chi2All, dofAll, sseAll, nAllRes);
     b["friction"] = mu0;
     b["kinetic_friction"] = muK0;
     b["rolling_friction"] = bp.rollingFriction;
@@ -461,14 +455,8 @@ Json diagnoseIncline(const Measurement& m, const DiagnoseSettings& settings) {
         out["not_applicable"] = Json::array({std::string("rolling_resistance: the body is a clump of ") +
                                              std::to_string(scene.clumps[0].spheres.size()) +
                                              " spheres and cannot roll; use a one-sphere body"});
-    Json g = Json::object();
-    g["model"] = ext >= 0 ? scores[size_t(ext)].cause : std::string("baseline");
-    g["heldout_rmse_baseline"] = gain.rmseBaseline;
-    g["heldout_rmse_extended"] = gain.rmseExtended;
-    g["reduction"] = gain.reduction;
-    g["ci95"] = Json::array({gain.ciLo, gain.ciHi});
-    g["bootstrap"] = "percentile, " + std::to_string(settings.resamples) + " resamples of the held-out trials";
-    out["gain"] = g;
+    out["gain"] = gainJson(gain, ext >= 0 ? scores[size_t(ext)].cause : std::string("baseline"), settings.resamples,
+                           "trials");
     Json split = Json::object();
     Json tr = Json::array(), te = Json::array();
     auto idOf = [&](size_t i) { return slide ? m.series[i].id : m.angles[i].first; };

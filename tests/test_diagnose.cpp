@@ -17,6 +17,7 @@
 #include "sandbox/json_writer.h"
 #include "sandbox/model_selection.h"
 #include "sandbox/scene.h"
+#include "tests/diagnosis_checks.h"
 #include "tests/run_helpers.h"
 #include "tests/temp_dir.h"
 #include "tools/drop_truth.h"
@@ -127,17 +128,8 @@ rasp::Json diagnoseTruth(const rasp::truth::DropTruth& p, uint64_t seed, const s
     return rasp::runDiagnosis(o);
 }
 
-const rasp::Json& candidate(const rasp::Json& d, const std::string& cause) {
-    for (const rasp::Json& c : d["candidates"].asArray())
-        if (c["cause"].asString() == cause) return c;
-    FAIL("no candidate " << cause);
-    return d;
-}
-
-void requireGain(const rasp::Json& d) {
-    CHECK(d["gain"]["reduction"].asDouble() > 0);
-    CHECK(d["gain"]["ci95"][0].asDouble() > 0);
-}
+using rasp::test::candidate;
+using rasp::test::requireGain;
 
 /// Hidden-effect trials per test: each draws a new magnitude and noise (1 in the sanitizer build).
 int trials() { return rasp::test::quickMode() ? 1 : 3; }

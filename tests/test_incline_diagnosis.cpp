@@ -16,6 +16,7 @@
 #include "sandbox/measurement.h"
 #include "sandbox/scene.h"
 #include "sandbox/simulation.h"
+#include "tests/diagnosis_checks.h"
 #include "tests/run_helpers.h"
 #include "tests/temp_dir.h"
 #include "tools/incline_truth.h"
@@ -193,17 +194,8 @@ rasp::Json diagnose(const std::string& scene, const std::string& csv, const std:
     return rasp::runDiagnosis(o);
 }
 
-const rasp::Json& candidate(const rasp::Json& d, const std::string& cause) {
-    for (const rasp::Json& c : d["candidates"].asArray())
-        if (c["cause"].asString() == cause) return c;
-    FAIL("no candidate " << cause);
-    return d;
-}
-
-void requireGain(const rasp::Json& d) {
-    CHECK(d["gain"]["reduction"].asDouble() > 0);
-    CHECK(d["gain"]["ci95"][0].asDouble() > 0);
-}
+using rasp::test::candidate;
+using rasp::test::requireGain;
 
 double sledMass() { return rasp::InclineSimulator(rasp::loadScene(kSled)).sceneMass(); }
 

@@ -19,6 +19,7 @@
 #include "sandbox/mesh_collider.h"
 #include "sandbox/neighbor_list.h"
 #include "sandbox/parallel_loop.h"
+#include "sandbox/tool_candidates.h"
 #include "sandbox/world.h"
 
 namespace rasp {
@@ -66,6 +67,11 @@ struct ForceScratch {
     std::vector<PairState> state;                  ///< the pair loop's packed copy of the particles
     std::vector<ToolLoad> blockLoads;              ///< [block][tool]
     Partition* partition = nullptr;                ///< the pair loop's shares, for the tool loop
+    // The tool loop's particles (tool_candidates.h). The host sets listBuild (NeighborList::builds) and
+    // skin before each tool loop; listBuild < 0 makes the loop visit every particle.
+    ToolCandidates candidates;
+    long long listBuild = -1;
+    double skin = 0;
     std::vector<Aabb> toolBoxes;     ///< world AABB of each mesh tool this step
     std::vector<Vec3> planeNormals;  ///< world normal of each plane tool this step
 };
@@ -77,6 +83,7 @@ struct PairArrays {
     int nMat;
     double dt;
     const int* rowStart;
+    const int* entryRow;
     const int* partner;
     char* touching;
     ContactHistory* hist;
@@ -90,6 +97,14 @@ struct PairArrays {
 /// stay in registers, whereas pointers reached through a closure or a shared OpenMP struct are
 /// reloaded after every store through `touching` (a char, which may alias anything) — measured: the
 /// base pointers were reloaded for every contact.
+///
+/// Two passes per chunk of kPairChunk entries, over the entries as one flat range (entryRow gives each
+/// entry's row): the first only tests which entries touch, without a branch, and lists them; the
+/// second runs the contact kernel on the listed ones. Why: with the test and the kernel in one loop,
+/// and a loop per row, the branches "touching?" (about 60 % yes on a settled bed) and "end of row?"
+/// (rows of 0–8 entries) were mispredicted about twice per particle-step (callgrind --branch-sim), and a
+/// misprediction also throws away the next contact's work that the core had started. Results are the
+/// same bits: force[i] starts at zero and row i's terms are added in the same order as before.
 template <class Model>
 void pairRows(const PairArrays& arrays, int lo, int hi, std::vector<CrossTerm>& cross) {
     const PairState* __restrict ps = arrays.ps;
@@ -97,54 +112,70 @@ void pairRows(const PairArrays& arrays, int lo, int hi, std::vector<CrossTerm>& 
     const int nMat = arrays.nMat;
     const double dt = arrays.dt;
     const int* __restrict rowStart = arrays.rowStart;
+    const int* __restrict entryRow = arrays.entryRow;
     const int* __restrict partner = arrays.partner;
     char* __restrict touching = arrays.touching;
     ContactHistory* __restrict hist = arrays.hist;
     Vec3* __restrict force = arrays.force;
     Vec3* __restrict torque = arrays.torque;
 
-    /// The contact of entry k (i, j); false if open.
-    auto contact = [=](int i, int j, int k, ContactForce& f) __attribute__((always_inline)) {
-        const PairState& a = ps[i];
-        const PairState& b = ps[j];
-        const Vec3 d = a.x - b.x;
-        const double ri = a.radius, rj = b.radius;
-        const double rsum = ri + rj;
-        const double dist2 = d.squaredNorm();
-        if (dist2 >= rsum * rsum) {
-            touching[k] = 0;  // contact open: history is dropped
-            return false;
-        }
-        if (!touching[k]) {
-            hist[k] = ContactHistory{};
-            touching[k] = 1;
-        }
-        const double dist = std::sqrt(dist2);
-        ContactGeometry g;
-        g.normal = d * (1.0 / dist);
-        g.overlap = rsum - dist;
-        g.rEff = ri * rj / rsum;
-        g.mEff = 1.0 / (a.invEffMass + b.invEffMass);
-        g.leverI = ri - 0.5 * g.overlap;  // c = r − δ/2 (physics.md §1)
-        g.leverJ = rj - 0.5 * g.overlap;
-        g.vRel = a.v - b.v - (g.leverI * a.omega + g.leverJ * b.omega).cross(g.normal);
-        g.omegaRel = a.omega - b.omega;
-        f = Model::compute(pairs[size_t(a.material) * nMat + size_t(b.material)], g, dt, hist[k]);
-        return true;
-    };
-
     cross.clear();
-    for (int i = hi - 1; i >= lo; --i) {
-        Vec3 fi = Vec3::Zero(), ti = Vec3::Zero();
-        ContactForce f;
-        // Entries from the last down too: the whole pass then streams through the entry arrays (history:
-        // 64 bytes per entry) in one direction. Ascending entries within descending rows was 15 %
-        // slower on the 40k bed, one thread (the prefetcher loses a zigzag stream).
-        for (int k = rowStart[i + 1] - 1; k >= rowStart[i]; --k) {
+    // Only rows i' < i list i, and they are visited after row i: force[i] is untouched until row i is
+    // reached, so it may start at zero here and take row i's terms directly.
+    for (int i = lo; i < hi; ++i) {
+        force[i] = Vec3::Zero();
+        torque[i] = Vec3::Zero();
+    }
+    constexpr int kPairChunk = 128;
+    int hitEntry[kPairChunk];
+    double hitDist2[kPairChunk];
+    const int kBegin = rowStart[lo], kEnd = rowStart[hi];
+    for (int top = kEnd; top > kBegin;) {
+        const int bottom = std::max(kBegin, top - kPairChunk);
+        // Pass 1: which entries touch (entries from the last down: the whole pass then streams through
+        // the entry arrays in one direction; ascending entries within descending rows was 15 % slower).
+        int hits = 0;
+        for (int k = top - 1; k >= bottom; --k) {
+            const PairState& a = ps[entryRow[k]];
+            const PairState& b = ps[partner[k]];
+            const Vec3 d = a.x - b.x;
+            const double rsum = a.radius + b.radius;
+            const double dist2 = d.squaredNorm();
+            const char in = dist2 < rsum * rsum ? 1 : 0;
+            touching[k] = char(touching[k] & in);  // contact open: history is dropped
+            hitEntry[hits] = k;
+            hitDist2[hits] = dist2;
+            hits += in;
+        }
+        top = bottom;
+        // Pass 2: the contacts, in the same order.
+        for (int q = 0; q < hits; ++q) {
+            const int k = hitEntry[q];
+            const int i = entryRow[k];
             const int j = partner[k];
-            if (!contact(i, j, k, f)) continue;
-            fi += f.force;
-            ti += f.torqueI;
+            if (!touching[k]) {
+                hist[k] = ContactHistory{};
+                touching[k] = 1;
+            }
+            const PairState& a = ps[i];
+            const PairState& b = ps[j];
+            const Vec3 d = a.x - b.x;
+            const double ri = a.radius, rj = b.radius;
+            const double rsum = ri + rj;
+            const double dist = std::sqrt(hitDist2[q]);
+            ContactGeometry g;
+            g.normal = d * (1.0 / dist);
+            g.overlap = rsum - dist;
+            g.rEff = ri * rj / rsum;
+            g.mEff = 1.0 / (a.invEffMass + b.invEffMass);
+            g.leverI = ri - 0.5 * g.overlap;  // c = r − δ/2 (physics.md §1)
+            g.leverJ = rj - 0.5 * g.overlap;
+            g.vRel = a.v - b.v - (g.leverI * a.omega + g.leverJ * b.omega).cross(g.normal);
+            g.omegaRel = a.omega - b.omega;
+            const ContactForce f =
+                Model::compute(pairs[size_t(a.material) * nMat + size_t(b.material)], g, dt, hist[k]);
+            force[i] += f.force;
+            torque[i] += f.torqueI;
             if (j < hi) {
                 force[j] += -f.force;
                 torque[j] += f.torqueJ;
@@ -152,8 +183,6 @@ void pairRows(const PairArrays& arrays, int lo, int hi, std::vector<CrossTerm>& 
                 cross.push_back({j, -f.force, f.torqueJ});
             }
         }
-        force[i] = fi;
-        torque[i] = ti;
     }
 }
 
@@ -163,7 +192,8 @@ void computePairForces(World& w, NeighborList& nl, ForceScratch& s) {
     if (s.state.size() < size_t(n)) s.state.resize(size_t(n));
     PairState* __restrict state = s.state.data();
     const PairArrays arrays{state,              w.pairs.data(),     w.nMaterials,         w.dt,
-                            nl.rowStart.data(), nl.partner.data(),  nl.touching.data(),   nl.history.data(),
+                            nl.rowStart.data(), nl.entryRow.data(), nl.partner.data(),    nl.touching.data(),
+                            nl.history.data(),
                             w.force.data(),     w.torque.data()};
     auto pack = [&](int lo, int hi) {
         for (int i = lo; i < hi; ++i)
@@ -255,26 +285,6 @@ void computeToolForces(World& w, ForceScratch& s) {
         }
     }
     const double dt = w.dt;
-    // Fast reject, before the per-particle body is entered: most particles touch no tool (on the 20k
-    // bed 88 % of particle-steps), and entering the body costs more than this test.
-    auto nearAnyTool = [&](int i) __attribute__((always_inline)) {
-        const Vec3 xi = w.x[i];
-        const double ri = w.radius[i];
-        for (int t = 0; t < nt; ++t) {
-            const Tool& tool = w.tools[t];
-            if (tool.collider) {
-                const Aabb& b = s.toolBoxes[t];
-                const Vec3 r = Vec3::Constant(ri);
-                if (((xi - r).array() <= b.hi.array()).all() && ((xi + r).array() >= b.lo.array()).all() &&
-                    (!tool.hasEnvelope || tool.nearEnvelope(xi, ri)))
-                    return true;
-            } else {
-                const double dist = (xi - tool.pose.origin).dot(s.planeNormals[t]);
-                if (dist < ri && dist > -ri) return true;
-            }
-        }
-        return false;
-    };
     auto particle = [&](int i, ToolScratch& sc) {
         std::vector<TriangleHit>& hits = sc.hits;
         std::vector<ToolContact>& fresh = sc.fresh;
@@ -346,15 +356,31 @@ void computeToolForces(World& w, ForceScratch& s) {
             old.swap(fresh);  // the scratch takes the old buffer: no copy, no allocation once warm
         }
     };
+    // The particles to visit: every one if the host gave no neighbour-list build, else the candidates
+    // (tool_candidates.h), remade when they no longer cover this step.
+    const bool all = s.listBuild < 0;
+    if (!all && !s.candidates.valid(w, s.listBuild, s.skin))
+        s.candidates.make(w, s.toolBoxes, s.planeNormals, s.listBuild, s.skin);
+    const int* cand = s.candidates.particles().data();
+    const int nCand = int(s.candidates.particles().size());
+    // Visited entries [lo, hi) of the particle range [a, b): indices themselves, or candidates in it.
+    auto visitRange = [&](int a, int b, int& lo, int& hi) {
+        if (all) { lo = a; hi = b; return; }
+        lo = int(std::lower_bound(cand, cand + nCand, a) - cand);
+        hi = int(std::lower_bound(cand, cand + nCand, b) - cand);
+    };
+    auto visited = [&](int k) { return all ? k : cand[k]; };
     // Reaction loads: each block of kToolLoadBlock particles is summed in particle order from zero, then
-    // the blocks in order, so the loads do not depend on the thread count.
+    // the blocks in order, so the loads do not depend on the thread count. Particles with no contact add
+    // nothing, so visiting only the candidates of a block gives the same sum.
     const int nBlocks = (n + kToolLoadBlock - 1) / kToolLoadBlock;
     s.blockLoads.assign(size_t(nBlocks) * size_t(nt), ToolLoad{});
     auto blockLoad = [&](int b) {
         ToolLoad* out = s.blockLoads.data() + size_t(b) * size_t(nt);
-        const int end = std::min(n, (b + 1) * kToolLoadBlock);
-        for (int i = b * kToolLoadBlock; i < end; ++i)
-            for (const ToolContact& c : w.toolContacts[i]) {
+        int lo, hi;
+        visitRange(b * kToolLoadBlock, std::min(n, (b + 1) * kToolLoadBlock), lo, hi);
+        for (int k = lo; k < hi; ++k)
+            for (const ToolContact& c : w.toolContacts[size_t(visited(k))]) {
                 ToolLoad& l = out[c.tool];
                 l.force -= c.force;
                 l.torque += (c.point - w.tools[c.tool].momentPoint()).cross(-c.force) + c.couple;
@@ -365,8 +391,9 @@ void computeToolForces(World& w, ForceScratch& s) {
     const int maxThreads = (n < kParallelMin) ? 1 : std::max(1, omp_get_max_threads());
     if (int(s.toolScratch.size()) < maxThreads) s.toolScratch.resize(size_t(maxThreads));
     if (maxThreads == 1) {
-        for (int i = 0; i < n; ++i)
-            if (!w.toolContacts[i].empty() || nearAnyTool(i)) particle(i, s.toolScratch[0]);
+        int lo, hi;
+        visitRange(0, n, lo, hi);
+        for (int k = lo; k < hi; ++k) particle(visited(k), s.toolScratch[0]);
         for (int b = 0; b < nBlocks; ++b) blockLoad(b);
     } else {
 #pragma omp parallel num_threads(maxThreads)
@@ -374,16 +401,17 @@ void computeToolForces(World& w, ForceScratch& s) {
             // The owned share of each thread (parallel_loop.h); so are the blocks, nearly.
             const int T = omp_get_num_threads(), t = omp_get_thread_num();
             ToolScratch& sc = s.toolScratch[size_t(t)];
-            Partition none;
-            Partition& part = s.partition ? *s.partition : none;
-            const int hi = part.begin(n, t + 1, T);
+            Partition* part = s.partition;
+            const int a = part ? part->begin(n, t, T) : ownedBegin(n, t, T);
+            const int b = part ? part->begin(n, t + 1, T) : ownedBegin(n, t + 1, T);
             const double t0 = omp_get_wtime();
-            for (int i = part.begin(n, t, T); i < hi; ++i)
-                if (!w.toolContacts[i].empty() || nearAnyTool(i)) particle(i, sc);
-            if (int(part.busy.size()) == T) part.addBusy(t, omp_get_wtime() - t0);
+            int lo, hi;
+            visitRange(a, b, lo, hi);
+            for (int k = lo; k < hi; ++k) particle(visited(k), sc);
+            if (part && int(part->busy.size()) == T) part->addBusy(t, omp_get_wtime() - t0);
 #pragma omp barrier
             const int bHi = ownedBegin(nBlocks, t + 1, T);
-            for (int b = ownedBegin(nBlocks, t, T); b < bHi; ++b) blockLoad(b);
+            for (int blk = ownedBegin(nBlocks, t, T); blk < bHi; ++blk) blockLoad(blk);
         }
     }
     for (int t = 0; t < nt; ++t) {

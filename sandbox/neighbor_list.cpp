@@ -36,9 +36,17 @@ void NeighborList::build(const std::vector<Vec3>& x, const std::vector<double>& 
     // candidate is accepted only if its true cell is the one being visited, so no pair is seen twice.
     size_t nBuckets = 1;
     while (nBuckets < size_t(2 * n + 1)) nBuckets <<= 1;
-    std::vector<int64_t> cx(n), cy(n), cz(n);
-    std::vector<uint32_t> bucketOf(n);
-    std::vector<int> bucketStart(nBuckets + 1, 0);
+    BuildScratch& sc = scratch_;
+    std::vector<int64_t>& cx = sc.cx;
+    std::vector<int64_t>& cy = sc.cy;
+    std::vector<int64_t>& cz = sc.cz;
+    std::vector<uint32_t>& bucketOf = sc.bucketOf;
+    std::vector<int>& bucketStart = sc.bucketStart;
+    cx.resize(size_t(n));
+    cy.resize(size_t(n));
+    cz.resize(size_t(n));
+    bucketOf.resize(size_t(n));
+    bucketStart.assign(nBuckets + 1, 0);
     for (int i = 0; i < n; ++i) {
         cx[i] = int64_t(std::floor(x[i].x() * inv));
         cy[i] = int64_t(std::floor(x[i].y() * inv));
@@ -47,17 +55,24 @@ void NeighborList::build(const std::vector<Vec3>& x, const std::vector<double>& 
         bucketStart[bucketOf[i] + 1]++;
     }
     for (size_t b = 0; b < nBuckets; ++b) bucketStart[b + 1] += bucketStart[b];
-    std::vector<int> bucketItems(n);
+    std::vector<int>& bucketItems = sc.bucketItems;
+    bucketItems.resize(size_t(n));
     {
-        std::vector<int> fill(bucketStart.begin(), bucketStart.end() - 1);
+        std::vector<int>& fill = sc.fill;
+        fill.assign(bucketStart.begin(), bucketStart.end() - 1);
         for (int i = 0; i < n; ++i) bucketItems[fill[bucketOf[i]]++] = i;  // ascending i per bucket
     }
 
     // Candidate rows in parallel, each row sorted. Every thread appends its rows to its own flat
     // buffer (no allocation per row); the rows are then copied into place in i order, so the list is
     // the same for any thread count.
-    std::vector<int> rowLen(n), rowOffset(n), rowThread(n);
-    std::vector<std::vector<int>> buffers;
+    std::vector<int>& rowLen = sc.rowLen;
+    std::vector<int>& rowOffset = sc.rowOffset;
+    std::vector<int>& rowThread = sc.rowThread;
+    rowLen.resize(size_t(n));
+    rowOffset.resize(size_t(n));
+    rowThread.resize(size_t(n));
+    std::vector<std::vector<int>>& buffers = sc.buffers;
     auto row = [&](int i, std::vector<int>& buf, int tid) {
         const size_t begin = buf.size();
         for (int dz = -1; dz <= 1; ++dz)
@@ -82,6 +97,7 @@ void NeighborList::build(const std::vector<Vec3>& x, const std::vector<double>& 
     // futex system calls, see force_loop.h).
     if (n < kParallelMin) {
         buffers.resize(1);
+        buffers[0].clear();
         for (int i = 0; i < n; ++i) row(i, buffers[0], 0);
     } else {
 #pragma omp parallel
@@ -96,11 +112,15 @@ void NeighborList::build(const std::vector<Vec3>& x, const std::vector<double>& 
         }
     }
 
-    std::vector<int> newStart(n + 1, 0);
+    std::vector<int>& newStart = sc.start;
+    newStart.assign(size_t(n) + 1, 0);
     for (int i = 0; i < n; ++i) newStart[i + 1] = newStart[i] + rowLen[i];
-    std::vector<int> newPartner(newStart[n]);
-    std::vector<ContactHistory> newHistory(newStart[n]);
-    std::vector<char> newTouching(newStart[n], 0);
+    std::vector<int>& newPartner = sc.partner;
+    std::vector<ContactHistory>& newHistory = sc.history;
+    std::vector<char>& newTouching = sc.touching;
+    newPartner.resize(size_t(newStart[n]));
+    newHistory.assign(size_t(newStart[n]), ContactHistory{});
+    newTouching.assign(size_t(newStart[n]), 0);
     const bool haveOld = rowStart.size() == size_t(n + 1);
     particleLoop(n, [&](int i) {
         const int* src = buffers[size_t(rowThread[i])].data() + rowOffset[i];
@@ -122,18 +142,16 @@ void NeighborList::build(const std::vector<Vec3>& x, const std::vector<double>& 
     history.swap(newHistory);
     touching.swap(newTouching);
 
-    // Reverse index (counting sort by partner, entries ascending).
-    const int m = int(partner.size());
-    revStart.assign(n + 1, 0);
-    for (int k = 0; k < m; ++k) revStart[partner[k] + 1]++;
-    for (int j = 0; j < n; ++j) revStart[j + 1] += revStart[j];
-    revEntry.resize(m);
-    {
-        std::vector<int> fill(revStart.begin(), revStart.end() - 1);
-        for (int k = 0; k < m; ++k) revEntry[fill[partner[k]]++] = k;
-    }
+    deriveEntryRows();
     xAtBuild = x;
     ++builds;
+}
+
+void NeighborList::deriveEntryRows() {
+    const int n = int(rowStart.size()) - 1;
+    entryRow.resize(partner.size());
+    for (int i = 0; i < n; ++i)
+        for (int k = rowStart[size_t(i)]; k < rowStart[size_t(i) + 1]; ++k) entryRow[size_t(k)] = i;
 }
 
 }  // namespace rasp

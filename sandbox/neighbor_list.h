@@ -10,6 +10,7 @@
 // Determinism: row i lists partners j > i in ascending order, whatever the thread count or build time,
 // so force sums over a row are in a canonical order. The history of contacts that persist across a
 // rebuild is carried over by (i, j).
+#include <cstdint>
 #include <vector>
 
 #include "contact_models/contact_types.h"
@@ -37,9 +38,7 @@ public:
     std::vector<int> partner;
     std::vector<ContactHistory> history;   ///< per entry
     std::vector<char> touching;            ///< per entry: in contact at the last force evaluation
-    // Reverse index: for particle j, the entries k with partner[k] == j, ascending k.
-    std::vector<int> revStart;
-    std::vector<int> revEntry;
+    std::vector<int> entryRow;             ///< per entry: its row i (derived from rowStart, not stored)
 
     std::vector<Vec3> xAtBuild;            ///< positions when last built (restart stores them)
     Partition partition;                   ///< the threads' shares of the particles (not stored)
@@ -47,8 +46,22 @@ public:
 
     size_t entries() const { return partner.size(); }
 
+    /// Fills entryRow from rowStart (after a build, or after a restart restored rowStart).
+    void deriveEntryRows();
+
 private:
     double skin_ = 0;
+    /// Buffers of build(), kept between builds: fresh multi-megabyte vectors every build cost page
+    /// faults (3 % of the 40k bed's run time in the kernel, perf 2026-12-17).
+    struct BuildScratch {
+        std::vector<int64_t> cx, cy, cz;
+        std::vector<uint32_t> bucketOf;
+        std::vector<int> bucketStart, bucketItems, fill, rowLen, rowOffset, rowThread;
+        std::vector<std::vector<int>> buffers;
+        std::vector<int> start, partner;
+        std::vector<ContactHistory> history;
+        std::vector<char> touching;
+    } scratch_;
 };
 
 }  // namespace rasp

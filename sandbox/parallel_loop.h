@@ -96,14 +96,18 @@ struct Partition {
 template <class Body>
 inline void particleLoop(int n, Body&& body, const Partition* part = nullptr) {
     if (n < kParallelMin) {
-        for (int i = 0; i < n; ++i) body(i);
+        auto local = body;
+        for (int i = 0; i < n; ++i) local(i);
         return;
     }
 #pragma omp parallel
     {
+        // A copy per thread: a closure reached through the region's shared pointer is reloaded after
+        // every store (Eigen's packet stores may alias anything), a local one stays in registers.
+        auto local = body;
         const int T = omp_get_num_threads(), t = omp_get_thread_num();
         const int hi = part ? part->begin(n, t + 1, T) : ownedBegin(n, t + 1, T);
-        for (int i = part ? part->begin(n, t, T) : ownedBegin(n, t, T); i < hi; ++i) body(i);
+        for (int i = part ? part->begin(n, t, T) : ownedBegin(n, t, T); i < hi; ++i) local(i);
     }
 }
 
@@ -112,14 +116,16 @@ template <class Pred>
 inline bool particleLoopAny(int n, Pred&& pred, const Partition* part = nullptr) {
     int any = 0;
     if (n < kParallelMin) {
-        for (int i = 0; i < n; ++i) any |= pred(i) ? 1 : 0;
+        auto local = pred;
+        for (int i = 0; i < n; ++i) any |= local(i) ? 1 : 0;
         return any != 0;
     }
 #pragma omp parallel reduction(| : any)
     {
+        auto local = pred;  // see particleLoop
         const int T = omp_get_num_threads(), t = omp_get_thread_num();
         const int hi = part ? part->begin(n, t + 1, T) : ownedBegin(n, t + 1, T);
-        for (int i = part ? part->begin(n, t, T) : ownedBegin(n, t, T); i < hi; ++i) any |= pred(i) ? 1 : 0;
+        for (int i = part ? part->begin(n, t, T) : ownedBegin(n, t, T); i < hi; ++i) any |= local(i) ? 1 : 0;
     }
     return any != 0;
 }

@@ -71,11 +71,15 @@ void Simulation::computeForces() {
     if (rebuildDue_) neighbors_.build(w.x, w.radius, w.clump);
     rebuildDue_ = false;
     model_->pairForces(w, neighbors_, scratch_);
+    scratch_.listBuild = neighbors_.builds;  // the tool loop's candidates follow the list (tool_candidates.h)
+    scratch_.skin = neighbors_.skin();
     model_->toolForces(w, scratch_);
     neighbors_.partition.rebalance();
     const int n = int(w.size());
-    particleLoop(n, [&](int i) {
-        if (w.clump[i] < 0) w.force[i] += w.mass[i] * w.gravity;
+    const StepArrays a(w);
+    const Vec3 g = w.gravity;
+    particleLoop(n, [=](int i) {
+        if (a.clump[i] < 0) a.force[i] += a.mass[i] * g;
     }, &neighbors_.partition);
     if (w.fluid) {
         // Drag on every sphere (clump members too: their forces are summed into the clump below).
@@ -96,10 +100,11 @@ void Simulation::computeForces() {
 void Simulation::kick(double h) {
     World& w = world_;
     const int n = int(w.size());
-    particleLoop(n, [&](int i) {
-        if (w.clump[i] >= 0) return;
-        w.v[i] += h * w.invMass[i] * w.force[i];
-        w.omega[i] += h * w.invInertia[i] * w.torque[i];
+    const StepArrays a(w);
+    particleLoop(n, [=](int i) {
+        if (a.clump[i] >= 0) return;
+        a.v[i] += h * a.invMass[i] * a.force[i];
+        a.omega[i] += h * a.invInertia[i] * a.torque[i];
     }, &neighbors_.partition);
     for (Clump& c : w.clumps) {
         c.v += (h / c.mass) * c.force;
@@ -143,12 +148,15 @@ void Simulation::kickDrift(double h, double dt) {
     const bool haveList = neighbors_.xAtBuild.size() == w.size();
     const double lim2 = 0.25 * neighbors_.skin() * neighbors_.skin();
     int moved = haveList ? 0 : 1;
-    if (particleLoopAny(n, [&](int i) {
-            if (w.clump[i] >= 0) return false;
-            w.v[i] += h * w.invMass[i] * w.force[i];
-            w.omega[i] += h * w.invInertia[i] * w.torque[i];
-            w.x[i] += dt * w.v[i];
-            return haveList && (w.x[i] - neighbors_.xAtBuild[i]).squaredNorm() > lim2;
+    // Raw pointers in locals (StepArrays): reached through `w` they are reloaded after every store.
+    const StepArrays a(w);
+    const Vec3* __restrict xBuild = haveList ? neighbors_.xAtBuild.data() : nullptr;
+    if (particleLoopAny(n, [=](int i) {
+            if (a.clump[i] >= 0) return false;
+            a.v[i] += h * a.invMass[i] * a.force[i];
+            a.omega[i] += h * a.invInertia[i] * a.torque[i];
+            a.x[i] += dt * a.v[i];
+            return xBuild && (a.x[i] - xBuild[i]).squaredNorm() > lim2;
         }, &neighbors_.partition))
         moved = 1;
     for (Clump& c : w.clumps) {
@@ -249,7 +257,9 @@ double Simulation::elasticEnergy() const {
 // ---- restart ---------------------------------------------------------------------------------------
 
 namespace {
-constexpr char kMagic[8] = {'R', 'A', 'S', 'P', 'R', 'S', 'T', '1'};
+// Version 2 (2026-12-17): the neighbour list's unused reverse index is no longer stored.
+constexpr char kMagic[8] = {'R', 'A', 'S', 'P', 'R', 'S', 'T', '2'};
+constexpr char kMagicV1[8] = {'R', 'A', 'S', 'P', 'R', 'S', 'T', '1'};
 
 }  // namespace
 
@@ -270,7 +280,7 @@ void Simulation::saveRestart(const std::string& path, const std::string& observe
     for (const Tool& t : w.tools) { o.pod(t.force); o.pod(t.torque); }
     const NeighborList& nl = neighbors_;
     o.vec(nl.rowStart); o.vec(nl.partner); o.vec(nl.history); o.vec(nl.touching);
-    o.vec(nl.revStart); o.vec(nl.revEntry); o.vec(nl.xAtBuild);
+    o.vec(nl.xAtBuild);
     o.pod(nl.builds);
     o.str(observerBlob);
     writeFileAtomic(path, o.buf);
@@ -278,6 +288,9 @@ void Simulation::saveRestart(const std::string& path, const std::string& observe
 
 std::string Simulation::loadRestart(const std::string& path) {
     const std::string buf = readWholeFile(path);
+    if (buf.size() >= 8 && std::memcmp(buf.data(), kMagicV1, 8) == 0)
+        throw InputError("restart file '" + path + "' was written by an older rasp-dem (format 1; this build reads "
+                         "format 2): rerun the scene from its start, or resume it with the build that wrote it");
     if (buf.size() < 8 || std::memcmp(buf.data(), kMagic, 8) != 0)
         throw InputError("'" + path + "' is not a rasp-dem restart file");
     BlobReader in(buf, "restart file '" + path + "'", 8);
@@ -308,8 +321,13 @@ std::string Simulation::loadRestart(const std::string& path) {
     for (Tool& t : w.tools) { in.pod(t.force); in.pod(t.torque); }
     NeighborList& nl = neighbors_;
     in.vec(nl.rowStart); in.vec(nl.partner); in.vec(nl.history); in.vec(nl.touching);
-    in.vec(nl.revStart); in.vec(nl.revEntry); in.vec(nl.xAtBuild);
+    in.vec(nl.xAtBuild);
     in.pod(nl.builds);
+    const bool noList = nl.rowStart.empty() && nl.partner.empty();
+    if (!noList && (nl.rowStart.size() != size_t(n) + 1 || nl.partner.size() != size_t(nl.rowStart.back()) ||
+                    nl.history.size() != nl.partner.size() || nl.touching.size() != nl.partner.size()))
+        throw InputError("restart file '" + path + "': its neighbour list is inconsistent");
+    nl.deriveEntryRows();
     std::string blob;
     in.str(blob);
     updateTools(w.time);

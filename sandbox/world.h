@@ -73,6 +73,25 @@ struct World {
     double maxRadius() const;
 };
 
+/// The per-particle arrays of the integration loops as raw pointers, copied into the loop's closure.
+/// Why: reached through `World&` (a std::vector's data pointer behind a reference), every base pointer
+/// and scalar was reloaded after each store in the loop (measured in the disassembly of kickDrift:
+/// 89 instructions per particle, about half of them reloads).
+struct StepArrays {
+    explicit StepArrays(World& w)
+        : x(w.x.data()), v(w.v.data()), omega(w.omega.data()), force(w.force.data()), torque(w.torque.data()),
+          mass(w.mass.data()), invMass(w.invMass.data()), invInertia(w.invInertia.data()), clump(w.clump.data()) {}
+    Vec3* x;
+    Vec3* v;
+    Vec3* omega;
+    Vec3* force;
+    Vec3* torque;
+    const double* mass;
+    const double* invMass;
+    const double* invInertia;
+    const int32_t* clump;
+};
+
 /// Derived pair coefficients from two materials and the pair's interaction entry (physics.md §1).
 PairCoeffs makePairCoeffs(const MaterialDef& a, const MaterialDef& b, const PairDef& p);
 

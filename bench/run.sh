@@ -2,6 +2,7 @@
 # Benchmark of the step loop on settled beds of 20 000 and 40 000 1 mm spheres (issue 2).
 # Usage: bench/run.sh [THREADS...]   (default: 1 2). Prints particle-steps/s and peak memory.
 # Beds are generated once (a few minutes) and cached in bench/cache/ (bench/make_beds.sh).
+# Then the cost of one neighbour-list build (build/rasp_bench neighbors).
 # The side-by-side comparison with LIGGGHTS (issue 7) is bench/liggghts.sh.
 set -euo pipefail
 cd "$(dirname "$0")/.."
@@ -19,3 +20,6 @@ for k in 20 40; do
       "$(field $o/summary.json steps_this_run)" "$(field $o/summary.json neighbor_list_builds)"
   done
 done
+# One neighbour-list build on the 40k bed (what the cutter scenes pay about every second step).
+[ -x build/rasp_bench ] || cmake --build build --target rasp_bench -j2
+for t in "${threads[@]}"; do OMP_NUM_THREADS=$t build/rasp_bench neighbors bench/cache/bed40k.csv 40; done

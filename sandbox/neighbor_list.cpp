@@ -24,19 +24,15 @@ inline uint64_t cellHash(int64_t ix, int64_t iy, int64_t iz) {
 }
 }  // namespace
 
-void NeighborList::build(const std::vector<Vec3>& x, const std::vector<double>& radius,
-                         const std::vector<int32_t>& clump) {
+void NeighborList::rowsHashed(const std::vector<Vec3>& x, const std::vector<double>& radius,
+                              const std::vector<int32_t>& clump, double cell) {
     const int n = int(x.size());
-    double rMax = 0;
-    for (double r : radius) rMax = std::max(rMax, r);
-    const double cell = 2.0 * rMax + skin_;
     const double inv = 1.0 / cell;
-
+    BuildScratch& sc = scratch_;
     // Bucket particles by hashed cell (counting sort); hash collisions only add candidates, and a
     // candidate is accepted only if its true cell is the one being visited, so no pair is seen twice.
     size_t nBuckets = 1;
     while (nBuckets < size_t(2 * n + 1)) nBuckets <<= 1;
-    BuildScratch& sc = scratch_;
     std::vector<int64_t>& cx = sc.cx;
     std::vector<int64_t>& cy = sc.cy;
     std::vector<int64_t>& cz = sc.cz;
@@ -112,28 +108,168 @@ void NeighborList::build(const std::vector<Vec3>& x, const std::vector<double>& 
         }
     }
 
+}
+
+bool NeighborList::rowsDense(const std::vector<Vec3>& x, const std::vector<double>& radius,
+                             const std::vector<int32_t>& clump, double cell) {
+    const int n = int(x.size());
+    if (n == 0) return false;
+    Vec3 lo = x[0], hi = x[0];
+    for (int i = 1; i < n; ++i) {
+        lo = lo.cwiseMin(x[size_t(i)]);
+        hi = hi.cwiseMax(x[size_t(i)]);
+    }
+    if (!lo.allFinite() || !hi.allFinite()) return false;
+    const double inv = 1.0 / cell;
+    const Vec3 span = (hi - lo) * inv;
+    // At most 16 cells per particle (plus a floor for small scenes): the counting sort visits every cell.
+    const double maxCells = 16.0 * double(n) + 4096.0;
+    if (!((span.x() + 1) * (span.y() + 1) * (span.z() + 1) <= maxCells)) return false;
+    const int nx = int(span.x()) + 1, ny = int(span.y()) + 1, nz = int(span.z()) + 1;
+    const size_t nCells = size_t(nx) * size_t(ny) * size_t(nz);
+    BuildScratch& sc = scratch_;
+    std::vector<int>& cellOf = sc.bucketItems;  // reused: cell of each particle
+    std::vector<int>& cellStart = sc.bucketStart;
+    cellOf.resize(size_t(n));
+    cellStart.assign(nCells + 1, 0);
+    auto coord = [](double v, int m) { return std::min(m - 1, std::max(0, int(v))); };
+    for (int i = 0; i < n; ++i) {
+        const Vec3 c = (x[size_t(i)] - lo) * inv;
+        const int ix = coord(c.x(), nx), iy = coord(c.y(), ny), iz = coord(c.z(), nz);
+        cellOf[size_t(i)] = ix + nx * (iy + ny * iz);
+        cellStart[size_t(cellOf[size_t(i)]) + 1]++;
+    }
+    for (size_t c = 0; c < nCells; ++c) cellStart[c + 1] += cellStart[c];
+    // The particles in cell order (ascending i within a cell), with what the distance test reads, so
+    // that the candidates of a row of three cells are one contiguous run of memory.
+    std::vector<CellItem>& items = sc.items;
+    items.resize(size_t(n));
+    {
+        std::vector<int>& fill = sc.fill;
+        fill.assign(cellStart.begin(), cellStart.end() - 1);
+        for (int i = 0; i < n; ++i)
+            items[size_t(fill[size_t(cellOf[size_t(i)])]++)] = {x[size_t(i)], radius[size_t(i)], i, clump[size_t(i)]};
+    }
+    std::vector<int>& rowLen = sc.rowLen;
+    std::vector<int>& rowOffset = sc.rowOffset;
+    std::vector<int>& rowThread = sc.rowThread;
+    rowLen.resize(size_t(n));
+    rowOffset.resize(size_t(n));
+    rowThread.resize(size_t(n));
+    std::vector<std::vector<int>>& buffers = sc.buffers;
+    const CellItem* it = items.data();
+    const int* start = cellStart.data();
+    const double skin = skin_;
+    auto rows = [&](int first, int last, std::vector<int>& buf, int tid) {
+        buf.clear();
+        for (int i = first; i < last; ++i) {
+            const Vec3 xi = x[size_t(i)];
+            const double ri = radius[size_t(i)];
+            const int32_t ci = clump[size_t(i)];
+            const int c = cellOf[size_t(i)];
+            const int ix = c % nx, iy = (c / nx) % ny, iz = c / (nx * ny);
+            const int x0 = std::max(ix - 1, 0), x1 = std::min(ix + 1, nx - 1);
+            const size_t begin = buf.size();
+            size_t len = begin;
+            for (int z = std::max(iz - 1, 0); z <= std::min(iz + 1, nz - 1); ++z)
+                for (int y = std::max(iy - 1, 0); y <= std::min(iy + 1, ny - 1); ++y) {
+                    const int base = nx * (y + ny * z);
+                    const int k0 = start[base + x0], k1 = start[base + x1 + 1];
+                    if (buf.size() < len + size_t(k1 - k0)) buf.resize(len + size_t(k1 - k0) + 64);
+                    int* out = buf.data();
+                    for (int k = k0; k < k1; ++k) {
+                        const CellItem& b = it[k];
+                        const double cut = ri + b.radius + skin;
+                        // The same test as the hashed path, without a branch: the candidate is written
+                        // and kept only if it passes.
+                        const bool keep = (b.index > i) & ((xi - b.x).squaredNorm() < cut * cut) &
+                                          !(ci >= 0 && ci == b.clump);
+                        out[len] = b.index;
+                        len += keep ? 1 : 0;
+                    }
+                }
+            // Ascending partners: insertion sort (rows hold a few entries).
+            int* row = buf.data() + begin;
+            const int m = int(len - begin);
+            for (int a = 1; a < m; ++a) {
+                const int v = row[a];
+                int b = a - 1;
+                while (b >= 0 && row[b] > v) {
+                    row[b + 1] = row[b];
+                    --b;
+                }
+                row[b + 1] = v;
+            }
+            buf.resize(len);
+            rowLen[size_t(i)] = m;
+            rowOffset[size_t(i)] = int(begin);
+            rowThread[size_t(i)] = tid;
+        }
+    };
+    // Below kParallelMin no OpenMP construct is entered (a serialised region's barriers still cost
+    // futex system calls, see force_loop.h). Threads take contiguous shares.
+    if (n < kParallelMin) {
+        buffers.resize(1);
+        rows(0, n, buffers[0], 0);
+    } else {
+#pragma omp parallel
+        {
+            const int T = omp_get_num_threads(), t = omp_get_thread_num();
+#pragma omp single
+            buffers.resize(size_t(T));
+            rows(ownedBegin(n, t, T), ownedBegin(n, t + 1, T), buffers[size_t(t)], t);
+        }
+    }
+    return true;
+}
+
+void NeighborList::build(const std::vector<Vec3>& x, const std::vector<double>& radius,
+                         const std::vector<int32_t>& clump) {
+    const int n = int(x.size());
+    double rMax = 0;
+    for (double r : radius) rMax = std::max(rMax, r);
+    const double cell = 2.0 * rMax + skin_;
+    BuildScratch& sc = scratch_;
+    // Candidate rows, each sorted, into per-thread buffers (rowLen, rowOffset, rowThread). A dense
+    // grid over the particles' bounding box when it has few enough cells (beds, the Dual-Rasp box);
+    // hashed cells otherwise (a particle thrown far away). Both list exactly the pairs closer than
+    // r_i + r_j + skin, with the same test, so the list does not depend on which one ran.
+    if (!rowsDense(x, radius, clump, cell)) rowsHashed(x, radius, clump, cell);
+    std::vector<int>& rowLen = sc.rowLen;
+    std::vector<int>& rowOffset = sc.rowOffset;
+    std::vector<int>& rowThread = sc.rowThread;
+    std::vector<std::vector<int>>& buffers = sc.buffers;
+
     std::vector<int>& newStart = sc.start;
     newStart.assign(size_t(n) + 1, 0);
     for (int i = 0; i < n; ++i) newStart[i + 1] = newStart[i] + rowLen[i];
     std::vector<int>& newPartner = sc.partner;
     std::vector<ContactHistory>& newHistory = sc.history;
     std::vector<char>& newTouching = sc.touching;
-    newPartner.resize(size_t(newStart[n]));
-    newHistory.assign(size_t(newStart[n]), ContactHistory{});
-    newTouching.assign(size_t(newStart[n]), 0);
+    // Every entry below is written exactly once (carried over, or zero), so no zero-fill first.
+    const size_t m = size_t(newStart[n]);
+    newPartner.resize(m);
+    newHistory.resize(m);
+    newTouching.resize(m);
+    entryRow.resize(m);
     const bool haveOld = rowStart.size() == size_t(n + 1);
+    xAtBuild.resize(size_t(n));
     particleLoop(n, [&](int i) {
+        xAtBuild[size_t(i)] = x[size_t(i)];
         const int* src = buffers[size_t(rowThread[i])].data() + rowOffset[i];
         std::copy(src, src + rowLen[i], newPartner.begin() + newStart[i]);
-        if (!haveOld) return;
         // Carry history over: both rows are sorted, merge them.
-        int ko = rowStart[i];
-        const int koEnd = rowStart[i + 1];
+        int ko = haveOld ? rowStart[i] : 0;
+        const int koEnd = haveOld ? rowStart[i + 1] : 0;
         for (int k = newStart[i]; k < newStart[i + 1]; ++k) {
+            entryRow[size_t(k)] = i;
             while (ko < koEnd && partner[ko] < newPartner[k]) ++ko;
             if (ko < koEnd && partner[ko] == newPartner[k] && touching[ko]) {
                 newHistory[k] = history[ko];
                 newTouching[k] = 1;
+            } else {
+                newHistory[k] = ContactHistory{};
+                newTouching[k] = 0;
             }
         }
     });
@@ -141,9 +277,6 @@ void NeighborList::build(const std::vector<Vec3>& x, const std::vector<double>& 
     partner.swap(newPartner);
     history.swap(newHistory);
     touching.swap(newTouching);
-
-    deriveEntryRows();
-    xAtBuild = x;
     ++builds;
 }
 

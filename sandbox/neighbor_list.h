@@ -1,5 +1,10 @@
 #pragma once
-// Particle–particle neighbour list with a skin (Verlet list), built from a hashed cell grid.
+// Particle–particle neighbour list with a skin (Verlet list), built from a cell grid: dense over the
+// particles' bounding box when that needs at most 16 cells per particle, hashed cells otherwise. The
+// dense build copies the particles into cell order, so that the candidates of three adjacent cells are
+// one run of memory, and tests them without a branch: 212 ns per particle per build on the 40k bed
+// against 906 ns for the hashed build alone (bench/neighbor_bench.cpp, one thread, 2026-12-18). It
+// matters for scenes with fast particles: the cutter scene rebuilds about every second step.
 //
 // Why not Bullet's broadphase for particle pairs: measured on this machine (../shared/reference/stack.md)
 // btDbvtBroadphase with a near callback costs ≈ 8.4 ms per step for 40 000 spheres, which alone exceeds
@@ -50,14 +55,28 @@ public:
     void deriveEntryRows();
 
 private:
+    /// The candidate rows into scratch_ (rowLen, rowOffset, rowThread, buffers). rowsDense declines
+    /// (false) when the particles' bounding box needs too many cells.
+    bool rowsDense(const std::vector<Vec3>& x, const std::vector<double>& radius, const std::vector<int32_t>& clump,
+                   double cell);
+    void rowsHashed(const std::vector<Vec3>& x, const std::vector<double>& radius, const std::vector<int32_t>& clump,
+                    double cell);
+
     double skin_ = 0;
     /// Buffers of build(), kept between builds: fresh multi-megabyte vectors every build cost page
     /// faults (3 % of the 40k bed's run time in the kernel, perf 2026-12-17).
+    struct CellItem {
+        Vec3 x;
+        double radius;
+        int index;
+        int32_t clump;
+    };
     struct BuildScratch {
         std::vector<int64_t> cx, cy, cz;
         std::vector<uint32_t> bucketOf;
         std::vector<int> bucketStart, bucketItems, fill, rowLen, rowOffset, rowThread;
         std::vector<std::vector<int>> buffers;
+        std::vector<CellItem> items;
         std::vector<int> start, partner;
         std::vector<ContactHistory> history;
         std::vector<char> touching;

@@ -160,8 +160,10 @@ bool NeighborList::rowsDense(const std::vector<Vec3>& x, const std::vector<doubl
     const CellItem* it = items.data();
     const int* start = cellStart.data();
     const double skin = skin_;
+    // buf's size is its allocated extent, len the part in use: growing it only when a cell row might
+    // not fit (value-initialising the new tail), never shrinking it per row.
     auto rows = [&](int first, int last, std::vector<int>& buf, int tid) {
-        buf.clear();
+        size_t len = 0;
         for (int i = first; i < last; ++i) {
             const Vec3 xi = x[size_t(i)];
             const double ri = radius[size_t(i)];
@@ -169,13 +171,12 @@ bool NeighborList::rowsDense(const std::vector<Vec3>& x, const std::vector<doubl
             const int c = cellOf[size_t(i)];
             const int ix = c % nx, iy = (c / nx) % ny, iz = c / (nx * ny);
             const int x0 = std::max(ix - 1, 0), x1 = std::min(ix + 1, nx - 1);
-            const size_t begin = buf.size();
-            size_t len = begin;
+            const size_t begin = len;
             for (int z = std::max(iz - 1, 0); z <= std::min(iz + 1, nz - 1); ++z)
                 for (int y = std::max(iy - 1, 0); y <= std::min(iy + 1, ny - 1); ++y) {
                     const int base = nx * (y + ny * z);
                     const int k0 = start[base + x0], k1 = start[base + x1 + 1];
-                    if (buf.size() < len + size_t(k1 - k0)) buf.resize(len + size_t(k1 - k0) + 64);
+                    if (buf.size() < len + size_t(k1 - k0)) buf.resize(2 * (len + size_t(k1 - k0)) + 64);
                     int* out = buf.data();
                     for (int k = k0; k < k1; ++k) {
                         const CellItem& b = it[k];
@@ -200,11 +201,11 @@ bool NeighborList::rowsDense(const std::vector<Vec3>& x, const std::vector<doubl
                 }
                 row[b + 1] = v;
             }
-            buf.resize(len);
             rowLen[size_t(i)] = m;
             rowOffset[size_t(i)] = int(begin);
             rowThread[size_t(i)] = tid;
         }
+        buf.resize(len);
     };
     // Below kParallelMin no OpenMP construct is entered (a serialised region's barriers still cost
     // futex system calls, see force_loop.h). Threads take contiguous shares.

@@ -2,9 +2,10 @@
 // Particle–particle neighbour list with a skin (Verlet list), built from a cell grid: dense over the
 // particles' bounding box when that needs at most 16 cells per particle, hashed cells otherwise. The
 // dense build copies the particles into cell order, so that the candidates of three adjacent cells are
-// one run of memory, and tests them without a branch: 212 ns per particle per build on the 40k bed
-// against 906 ns for the hashed build alone (bench/neighbor_bench.cpp, one thread, 2026-12-18). It
-// matters for scenes with fast particles: the cutter scene rebuilds about every second step.
+// one run of memory, and tests them without a branch: 218 ns per particle per build on the 40k bed
+// with one thread and 116 ns with two, against 906 and 546 ns for the hashed build alone
+// (bench/neighbor_bench.cpp, 2026-12-18). It matters for scenes with fast particles: the cutter scene
+// rebuilds about every second step.
 //
 // Why not Bullet's broadphase for particle pairs: measured on this machine (../shared/reference/stack.md)
 // btDbvtBroadphase with a near callback costs ≈ 8.4 ms per step for 40 000 spheres, which alone exceeds

@@ -9,7 +9,7 @@ namespace rasp {
 namespace {
 template <class Model>
 constexpr ContactModelEntry entry() {
-    return {Model::name, &computePairForces<Model>, &computeToolForces<Model>};
+    return {Model::name, &computeForces<Model>};
 }
 
 // One line per model.

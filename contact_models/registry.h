@@ -13,8 +13,8 @@ struct ForceScratch;
 
 struct ContactModelEntry {
     const char* name;
-    void (*pairForces)(World&, NeighborList&, ForceScratch&);
-    void (*toolForces)(World&, ForceScratch&);
+    /// Particle–particle and particle–tool forces of one step (sandbox/force_loop.h).
+    void (*forces)(World&, NeighborList&, ForceScratch&);
 };
 
 /// The model registered under `name`, or nullptr.

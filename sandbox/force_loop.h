@@ -66,7 +66,6 @@ struct ForceScratch {
     std::vector<ToolScratch> toolScratch;          ///< per tool-loop thread
     std::vector<PairState> state;                  ///< the pair loop's packed copy of the particles
     std::vector<ToolLoad> blockLoads;              ///< [block][tool]
-    Partition* partition = nullptr;                ///< the pair loop's shares, for the tool loop
     // The tool loop's particles (tool_candidates.h). The host sets listBuild (NeighborList::builds) and
     // skin before each tool loop; listBuild < 0 makes the loop visit every particle.
     ToolCandidates candidates;
@@ -186,63 +185,6 @@ void pairRows(const PairArrays& arrays, int lo, int hi, std::vector<CrossTerm>& 
     }
 }
 
-template <class Model>
-void computePairForces(World& w, NeighborList& nl, ForceScratch& s) {
-    const int n = int(w.size());
-    if (s.state.size() < size_t(n)) s.state.resize(size_t(n));
-    PairState* __restrict state = s.state.data();
-    const PairArrays arrays{state,              w.pairs.data(),     w.nMaterials,         w.dt,
-                            nl.rowStart.data(), nl.entryRow.data(), nl.partner.data(),    nl.touching.data(),
-                            nl.history.data(),
-                            w.force.data(),     w.torque.data()};
-    auto pack = [&](int lo, int hi) {
-        for (int i = lo; i < hi; ++i)
-            state[i] = {w.x[i], w.radius[i], w.v[i], w.invEffMass[i], w.omega[i], int32_t(w.material[i]), 0};
-    };
-    // Canonical order, the same bits for any thread count: particle p's total is its own row's sum (in
-    // descending entry order, from zero), then the partner-side terms of the rows i < p that list it, in DESCENDING
-    // i. Rows are visited from the last to the first, so when row p is reached no other row has
-    // touched p yet (only rows i < p list p) and its sum is stored, not added; every later row adds
-    // its partner side directly (Newton's third law). Each thread takes its owned row range
-    // (parallel_loop.h: the same particles it integrates), from its top row down. A thread writes only
-    // forces of particles in its own range; a contact whose partner lies above the range (a "crossing"
-    // entry, only near the range boundaries of a spatially ordered bed) goes to the thread's crossing
-    // list, in visiting order. After one barrier each thread adds the lists of the threads below it,
-    // nearest first: these rows lie below all of its own rows, so this continues p's descending-i order
-    // exactly as one thread would.
-    const int maxThreads = (n < kParallelMin) ? 1 : std::max(1, omp_get_max_threads());
-    if (int(s.crossing.size()) < maxThreads) s.crossing.resize(size_t(maxThreads));
-    s.partition = &nl.partition;
-    nl.partition.prepare(n, maxThreads);
-    if (maxThreads == 1) {
-        pack(0, n);
-        pairRows<Model>(arrays, 0, n, s.crossing[0]);
-        return;
-    }
-    Vec3* __restrict force = w.force.data();
-    Vec3* __restrict torque = w.torque.data();
-#pragma omp parallel num_threads(maxThreads)
-    {
-        const int T = omp_get_num_threads(), t = omp_get_thread_num();
-        const int lo = nl.partition.begin(n, t, T), hi = nl.partition.begin(n, t + 1, T);
-        double t0 = omp_get_wtime();
-        pack(lo, hi);
-        double busy = omp_get_wtime() - t0;
-#pragma omp barrier
-        t0 = omp_get_wtime();
-        pairRows<Model>(arrays, lo, hi, s.crossing[size_t(t)]);
-        busy += omp_get_wtime() - t0;
-        if (T == maxThreads) nl.partition.addBusy(t, busy);
-#pragma omp barrier
-        for (int u = t - 1; u >= 0; --u)
-            for (const CrossTerm& c : s.crossing[size_t(u)])
-                if (c.partner >= lo && c.partner < hi) {
-                    force[c.partner] += c.force;
-                    torque[c.partner] += c.torque;
-                }
-    }
-}
-
 /// Hand-over of tool-contact history: the same (tool, triangle, feature) keeps its history; otherwise an
 /// old contact with the same tool and nearly the same normal (a sphere sliding from one triangle of a
 /// flat or gently curved surface onto the next, or from a face onto the shared edge) passes its history
@@ -266,11 +208,10 @@ inline const ContactHistory* findToolHistory(const std::vector<ToolContact>& old
     return &old[best].history;
 }
 
-template <class Model>
-void computeToolForces(World& w, ForceScratch& s) {
-    const int n = int(w.size());
+/// The tool loop's set-up for this step, before any parallel region: each tool's world box and plane
+/// normal, and the candidates (tool_candidates.h), remade when they no longer cover this step.
+inline void prepareToolLoop(World& w, ForceScratch& s) {
     const int nt = int(w.tools.size());
-    if (nt == 0) return;
     s.toolBoxes.assign(nt, Aabb{});
     s.planeNormals.assign(nt, Vec3::Zero());
     for (int t = 0; t < nt; ++t) {
@@ -284,138 +225,134 @@ void computeToolForces(World& w, ForceScratch& s) {
             s.toolBoxes[t].extend(tool.pose.rotation * corner + tool.pose.origin);
         }
     }
-    const double dt = w.dt;
-    auto particle = [&](int i, ToolScratch& sc) {
-        std::vector<TriangleHit>& hits = sc.hits;
-        std::vector<ToolContact>& fresh = sc.fresh;
-        std::vector<char>& used = sc.used;
-        {
-            std::vector<ToolContact>& old = w.toolContacts[i];
-            fresh.clear();
-            used.assign(old.size(), 0);
-            const Vec3 xi = w.x[i];
-            const double ri = w.radius[i];
-            for (int t = 0; t < nt; ++t) {
-                const Tool& tool = w.tools[t];
-                hits.clear();
-                if (tool.collider) {
-                    const Aabb& b = s.toolBoxes[t];
-                    const Vec3 r = Vec3::Constant(ri);
-                    if (!(((xi - r).array() <= b.hi.array()).all() && ((xi + r).array() >= b.lo.array()).all()))
-                        continue;
-                    if (tool.hasEnvelope && !tool.nearEnvelope(xi, ri)) continue;
-                    const Vec3 cl = tool.pose.rotation.transpose() * (xi - tool.pose.origin);
-                    tool.collider->query(cl, ri, hits);
-                    for (TriangleHit& h : hits) {
-                        h.point = tool.pose.rotation * h.point + tool.pose.origin;
-                        h.normal = tool.pose.rotation * h.normal;
-                    }
-                } else {
-                    const Vec3& nw = s.planeNormals[t];
-                    const double dist = (xi - tool.pose.origin).dot(nw);
-                    if (dist < ri && dist > -ri) {
-                        TriangleHit h;
-                        h.point = xi - dist * nw;
-                        h.normal = nw;
-                        h.overlap = ri - dist;
-                        h.triangle = -1;
-                        h.feature = TriFeature::Face;
-                        hits.push_back(h);
-                    }
-                }
-                for (const TriangleHit& h : hits) {
-                    ToolContact c;
-                    c.tool = t;
-                    c.triangle = h.triangle;
-                    c.feature = uint8_t(h.feature);
-                    c.active = true;
-                    c.normal = h.normal;
-                    if (const ContactHistory* prev =
-                            findToolHistory(old, used, t, c.triangle, c.feature, h.normal))
-                        c.history = *prev;
-                    ContactGeometry g;
-                    g.normal = h.normal;
-                    g.overlap = h.overlap;
-                    g.rEff = ri;
-                    g.mEff = w.effMass[i];
-                    g.leverI = ri - 0.5 * h.overlap;
-                    g.leverJ = 0;
-                    // The tool's side of the contact is its surface point (a rigid tool does not deform);
-                    // the sphere's material point is at its lever arm r − δ/2 (physics.md §1).
-                    c.point = h.point;
-                    g.vRel = w.v[i] - g.leverI * w.omega[i].cross(g.normal) - tool.pose.surfaceVelocity(c.point);
-                    g.omegaRel = w.omega[i] - tool.pose.omega;
-                    const ContactForce f = Model::compute(w.pair(w.material[i], tool.material), g, dt, c.history);
-                    c.force = f.force;
-                    c.couple = f.coupleJ;
-                    w.force[i] += f.force;
-                    w.torque[i] += f.torqueI;
-                    fresh.push_back(c);
-                }
-            }
-            old.swap(fresh);  // the scratch takes the old buffer: no copy, no allocation once warm
-        }
-    };
-    // The particles to visit: every one if the host gave no neighbour-list build, else the candidates
-    // (tool_candidates.h), remade when they no longer cover this step.
-    const bool all = s.listBuild < 0;
-    if (!all && !s.candidates.valid(w, s.listBuild, s.skin))
+    if (s.listBuild >= 0 && !s.candidates.valid(w, s.listBuild, s.skin))
         s.candidates.make(w, s.toolBoxes, s.planeNormals, s.listBuild, s.skin);
-    const int* cand = s.candidates.particles().data();
-    const int nCand = int(s.candidates.particles().size());
-    // Visited entries [lo, hi) of the particle range [a, b): indices themselves, or candidates in it.
-    auto visitRange = [&](int a, int b, int& lo, int& hi) {
-        if (all) { lo = a; hi = b; return; }
-        lo = int(std::lower_bound(cand, cand + nCand, a) - cand);
-        hi = int(std::lower_bound(cand, cand + nCand, b) - cand);
-    };
-    auto visited = [&](int k) { return all ? k : cand[k]; };
-    // Reaction loads: each block of kToolLoadBlock particles is summed in particle order from zero, then
-    // the blocks in order, so the loads do not depend on the thread count. Particles with no contact add
-    // nothing, so visiting only the candidates of a block gives the same sum.
-    const int nBlocks = (n + kToolLoadBlock - 1) / kToolLoadBlock;
-    s.blockLoads.assign(size_t(nBlocks) * size_t(nt), ToolLoad{});
-    auto blockLoad = [&](int b) {
-        ToolLoad* out = s.blockLoads.data() + size_t(b) * size_t(nt);
-        int lo, hi;
-        visitRange(b * kToolLoadBlock, std::min(n, (b + 1) * kToolLoadBlock), lo, hi);
-        for (int k = lo; k < hi; ++k)
-            for (const ToolContact& c : w.toolContacts[size_t(visited(k))]) {
-                ToolLoad& l = out[c.tool];
-                l.force -= c.force;
-                l.torque += (c.point - w.tools[c.tool].momentPoint()).cross(-c.force) + c.couple;
+}
+
+/// Visited entries [lo, hi) for the particles [a, b): the candidates among them, or (the host gave no
+/// neighbour-list build, listBuild < 0) every particle. visitedParticle turns an entry into a particle.
+inline void toolVisitRange(const ForceScratch& s, int a, int b, int& lo, int& hi) {
+    if (s.listBuild < 0) {
+        lo = a;
+        hi = b;
+        return;
+    }
+    const std::vector<int>& c = s.candidates.particles();
+    lo = int(std::lower_bound(c.begin(), c.end(), a) - c.begin());
+    hi = int(std::lower_bound(c.begin(), c.end(), b) - c.begin());
+}
+inline int visitedParticle(const ForceScratch& s, int k) { return s.listBuild < 0 ? k : s.candidates.particles()[size_t(k)]; }
+
+/// The tool contacts of particle i this step: geometry, history hand-over and kernel, stored in
+/// w.toolContacts[i] with the force and torque on the particle. It does not add them to w.force:
+/// applyToolForces does, after every pair term, so that the sum keeps its canonical order.
+template <class Model>
+void toolContactsOf(World& w, const ForceScratch& s, int i, ToolScratch& sc) {
+    const int nt = int(w.tools.size());
+    const double dt = w.dt;
+    std::vector<TriangleHit>& hits = sc.hits;
+    std::vector<ToolContact>& fresh = sc.fresh;
+    std::vector<char>& used = sc.used;
+    {
+        std::vector<ToolContact>& old = w.toolContacts[i];
+        fresh.clear();
+        used.assign(old.size(), 0);
+        const Vec3 xi = w.x[i];
+        const double ri = w.radius[i];
+        for (int t = 0; t < nt; ++t) {
+            const Tool& tool = w.tools[t];
+            hits.clear();
+            if (tool.collider) {
+                const Aabb& b = s.toolBoxes[t];
+                const Vec3 r = Vec3::Constant(ri);
+                if (!(((xi - r).array() <= b.hi.array()).all() && ((xi + r).array() >= b.lo.array()).all()))
+                    continue;
+                if (tool.hasEnvelope && !tool.nearEnvelope(xi, ri)) continue;
+                const Vec3 cl = tool.pose.rotation.transpose() * (xi - tool.pose.origin);
+                tool.collider->query(cl, ri, hits);
+                for (TriangleHit& h : hits) {
+                    h.point = tool.pose.rotation * h.point + tool.pose.origin;
+                    h.normal = tool.pose.rotation * h.normal;
+                }
+            } else {
+                const Vec3& nw = s.planeNormals[t];
+                const double dist = (xi - tool.pose.origin).dot(nw);
+                if (dist < ri && dist > -ri) {
+                    TriangleHit h;
+                    h.point = xi - dist * nw;
+                    h.normal = nw;
+                    h.overlap = ri - dist;
+                    h.triangle = -1;
+                    h.feature = TriFeature::Face;
+                    hits.push_back(h);
+                }
             }
-    };
-    // Below kParallelMin no OpenMP construct is entered at all: even a serialised region's work-sharing
-    // barriers cost futex system calls (≈ 10 µs per step, measured on the one-particle drop simulator).
-    const int maxThreads = (n < kParallelMin) ? 1 : std::max(1, omp_get_max_threads());
-    if (int(s.toolScratch.size()) < maxThreads) s.toolScratch.resize(size_t(maxThreads));
-    if (maxThreads == 1) {
-        int lo, hi;
-        visitRange(0, n, lo, hi);
-        for (int k = lo; k < hi; ++k) particle(visited(k), s.toolScratch[0]);
-        for (int b = 0; b < nBlocks; ++b) blockLoad(b);
-    } else {
-#pragma omp parallel num_threads(maxThreads)
-        {
-            // The owned share of each thread (parallel_loop.h); so are the blocks, nearly.
-            const int T = omp_get_num_threads(), t = omp_get_thread_num();
-            ToolScratch& sc = s.toolScratch[size_t(t)];
-            Partition* part = s.partition;
-            const int a = part ? part->begin(n, t, T) : ownedBegin(n, t, T);
-            const int b = part ? part->begin(n, t + 1, T) : ownedBegin(n, t + 1, T);
-            const double t0 = omp_get_wtime();
-            int lo, hi;
-            visitRange(a, b, lo, hi);
-            for (int k = lo; k < hi; ++k) particle(visited(k), sc);
-            if (part && int(part->busy.size()) == T) part->addBusy(t, omp_get_wtime() - t0);
-#pragma omp barrier
-            const int bHi = ownedBegin(nBlocks, t + 1, T);
-            for (int blk = ownedBegin(nBlocks, t, T); blk < bHi; ++blk) blockLoad(blk);
+            for (const TriangleHit& h : hits) {
+                ToolContact c;
+                c.tool = t;
+                c.triangle = h.triangle;
+                c.feature = uint8_t(h.feature);
+                c.active = true;
+                c.normal = h.normal;
+                if (const ContactHistory* prev =
+                        findToolHistory(old, used, t, c.triangle, c.feature, h.normal))
+                    c.history = *prev;
+                ContactGeometry g;
+                g.normal = h.normal;
+                g.overlap = h.overlap;
+                g.rEff = ri;
+                g.mEff = w.effMass[i];
+                g.leverI = ri - 0.5 * h.overlap;
+                g.leverJ = 0;
+                // The tool's side of the contact is its surface point (a rigid tool does not deform);
+                // the sphere's material point is at its lever arm r − δ/2 (physics.md §1).
+                c.point = h.point;
+                g.vRel = w.v[i] - g.leverI * w.omega[i].cross(g.normal) - tool.pose.surfaceVelocity(c.point);
+                g.omegaRel = w.omega[i] - tool.pose.omega;
+                const ContactForce f = Model::compute(w.pair(w.material[i], tool.material), g, dt, c.history);
+                c.force = f.force;
+                c.torque = f.torqueI;
+                c.couple = f.coupleJ;
+                fresh.push_back(c);
+            }
+        }
+        old.swap(fresh);  // the scratch takes the old buffer: no copy, no allocation once warm
+    }
+}
+
+/// Adds the tool contacts' forces and torques to the particles of visited entries [lo, hi), each
+/// particle's contacts in their order (after all of its pair terms).
+inline void applyToolForces(World& w, const ForceScratch& s, int lo, int hi) {
+    for (int k = lo; k < hi; ++k) {
+        const int i = visitedParticle(s, k);
+        for (const ToolContact& c : w.toolContacts[size_t(i)]) {
+            w.force[size_t(i)] += c.force;
+            w.torque[size_t(i)] += c.torque;
         }
     }
+}
+
+/// Reaction load of block b on every tool: the block's particles in order, from zero. Particles with no
+/// contact add nothing, so visiting only the candidates of a block gives the same sum.
+inline void toolBlockLoad(World& w, ForceScratch& s, int b) {
+    const int n = int(w.size());
+    const int nt = int(w.tools.size());
+    ToolLoad* out = s.blockLoads.data() + size_t(b) * size_t(nt);
+    int lo, hi;
+    toolVisitRange(s, b * kToolLoadBlock, std::min(n, (b + 1) * kToolLoadBlock), lo, hi);
+    for (int k = lo; k < hi; ++k)
+        for (const ToolContact& c : w.toolContacts[size_t(visitedParticle(s, k))]) {
+            ToolLoad& l = out[c.tool];
+            l.force -= c.force;
+            l.torque += (c.point - w.tools[size_t(c.tool)].momentPoint()).cross(-c.force) + c.couple;
+        }
+}
+
+/// Each tool's load: the blocks in order, so the loads do not depend on the thread count.
+inline void finishToolLoads(World& w, const ForceScratch& s, int nBlocks) {
+    const int nt = int(w.tools.size());
     for (int t = 0; t < nt; ++t) {
-        Tool& tool = w.tools[t];
+        Tool& tool = w.tools[size_t(t)];
         tool.force.setZero();
         tool.torque.setZero();
         for (int b = 0; b < nBlocks; ++b) {
@@ -423,6 +360,99 @@ void computeToolForces(World& w, ForceScratch& s) {
             tool.torque += s.blockLoads[size_t(b) * size_t(nt) + size_t(t)].torque;
         }
     }
+}
+
+template <class Model>
+void computeForces(World& w, NeighborList& nl, ForceScratch& s) {
+    const int n = int(w.size());
+    if (s.state.size() < size_t(n)) s.state.resize(size_t(n));
+    PairState* __restrict state = s.state.data();
+    const PairArrays arrays{state,              w.pairs.data(),     w.nMaterials,         w.dt,
+                            nl.rowStart.data(), nl.entryRow.data(), nl.partner.data(),    nl.touching.data(),
+                            nl.history.data(),
+                            w.force.data(),     w.torque.data()};
+    auto pack = [&](int lo, int hi) {
+        for (int i = lo; i < hi; ++i)
+            state[i] = {w.x[i], w.radius[i], w.v[i], w.invEffMass[i], w.omega[i], int32_t(w.material[i]), 0};
+    };
+    // Canonical order, the same bits for any thread count: particle p's total is its own row's sum (in
+    // descending entry order, from zero), then the partner-side terms of the rows i < p that list it, in DESCENDING
+    // i. Rows are visited from the last to the first, so when row p is reached no other row has
+    // touched p yet (only rows i < p list p) and its sum is stored, not added; every later row adds
+    // its partner side directly (Newton's third law). Each thread takes its owned row range
+    // (parallel_loop.h: the same particles it integrates), from its top row down. A thread writes only
+    // forces of particles in its own range; a contact whose partner lies above the range (a "crossing"
+    // entry, only near the range boundaries of a spatially ordered bed) goes to the thread's crossing
+    // list, in visiting order. After one barrier each thread adds the lists of the threads below it,
+    // nearest first: these rows lie below all of its own rows, so this continues p's descending-i order
+    // exactly as one thread would.
+    //
+    // The tool contacts are computed in the same region, by each thread for the candidates in its own
+    // share, right after its pair rows, so the shares balance pair and tool work together (with a
+    // barrier between two loops, a share that is light in one and heavy in the other waits twice: the
+    // cutters lie in the top layers of a bed). Their forces are added after the crossing terms, each
+    // particle's contacts in order: the same order as a tool loop run after the pair loop.
+    // Below kParallelMin no OpenMP construct is entered at all: even a serialised region's barriers
+    // cost futex system calls (≈ 10 µs per step, measured on the one-particle drop simulator).
+    const bool tools = !w.tools.empty();
+    const int nt = int(w.tools.size());
+    const int nBlocks = (n + kToolLoadBlock - 1) / kToolLoadBlock;
+    if (tools) {
+        prepareToolLoop(w, s);
+        s.blockLoads.assign(size_t(nBlocks) * size_t(nt), ToolLoad{});
+    }
+    const int maxThreads = (n < kParallelMin) ? 1 : std::max(1, omp_get_max_threads());
+    if (int(s.crossing.size()) < maxThreads) s.crossing.resize(size_t(maxThreads));
+    if (int(s.toolScratch.size()) < maxThreads) s.toolScratch.resize(size_t(maxThreads));
+    nl.partition.prepare(n, maxThreads);
+    if (maxThreads == 1) {
+        pack(0, n);
+        pairRows<Model>(arrays, 0, n, s.crossing[0]);
+        if (tools) {
+            int lo, hi;
+            toolVisitRange(s, 0, n, lo, hi);
+            for (int k = lo; k < hi; ++k) toolContactsOf<Model>(w, s, visitedParticle(s, k), s.toolScratch[0]);
+            applyToolForces(w, s, lo, hi);
+            for (int b = 0; b < nBlocks; ++b) toolBlockLoad(w, s, b);
+            finishToolLoads(w, s, nBlocks);
+        }
+        return;
+    }
+    Vec3* __restrict force = w.force.data();
+    Vec3* __restrict torque = w.torque.data();
+#pragma omp parallel num_threads(maxThreads)
+    {
+        const int T = omp_get_num_threads(), t = omp_get_thread_num();
+        const int lo = nl.partition.begin(n, t, T), hi = nl.partition.begin(n, t + 1, T);
+        double t0 = omp_get_wtime();
+        pack(lo, hi);
+        double busy = omp_get_wtime() - t0;
+#pragma omp barrier
+        t0 = omp_get_wtime();
+        pairRows<Model>(arrays, lo, hi, s.crossing[size_t(t)]);
+        int toolLo = 0, toolHi = 0;
+        if (tools) {
+            toolVisitRange(s, lo, hi, toolLo, toolHi);
+            for (int k = toolLo; k < toolHi; ++k)
+                toolContactsOf<Model>(w, s, visitedParticle(s, k), s.toolScratch[size_t(t)]);
+        }
+        busy += omp_get_wtime() - t0;
+        if (T == maxThreads) nl.partition.addBusy(t, busy);
+#pragma omp barrier
+        for (int u = t - 1; u >= 0; --u)
+            for (const CrossTerm& c : s.crossing[size_t(u)])
+                if (c.partner >= lo && c.partner < hi) {
+                    force[c.partner] += c.force;
+                    torque[c.partner] += c.torque;
+                }
+        if (tools) {
+            applyToolForces(w, s, toolLo, toolHi);
+            // Every thread's contacts were stored before the barrier; the blocks need not follow the shares.
+            const int bHi = ownedBegin(nBlocks, t + 1, T);
+            for (int b = ownedBegin(nBlocks, t, T); b < bHi; ++b) toolBlockLoad(w, s, b);
+        }
+    }
+    if (tools) finishToolLoads(w, s, nBlocks);
 }
 
 }  // namespace rasp

@@ -70,10 +70,9 @@ void Simulation::computeForces() {
     World& w = world_;
     if (rebuildDue_) neighbors_.build(w.x, w.radius, w.clump);
     rebuildDue_ = false;
-    model_->pairForces(w, neighbors_, scratch_);
     scratch_.listBuild = neighbors_.builds;  // the tool loop's candidates follow the list (tool_candidates.h)
     scratch_.skin = neighbors_.skin();
-    model_->toolForces(w, scratch_);
+    model_->forces(w, neighbors_, scratch_);
     neighbors_.partition.rebalance();
     const int n = int(w.size());
     const StepArrays a(w);

@@ -22,6 +22,7 @@ struct ToolContact {
     Vec3 normal = Vec3::Zero();  ///< last contact normal (tool → particle), for history hand-over
     Vec3 point = Vec3::Zero();   ///< contact point on the tool surface, world [m]
     Vec3 force = Vec3::Zero();   ///< force on the particle this step [N]
+    Vec3 torque = Vec3::Zero();  ///< torque on the particle about its centre this step [N·m]
     Vec3 couple = Vec3::Zero();  ///< pure couple on the tool (rolling resistance) [N·m]
 };
 

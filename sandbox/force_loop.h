@@ -288,7 +288,8 @@ void toolContactsOf(World& w, const ForceScratch& s, int i, ToolScratch& sc) {
                 }
             }
             for (const TriangleHit& h : hits) {
-                ToolContact c;
+                // Built in place: a ToolContact is 200 bytes; no copy into the list.
+                ToolContact& c = fresh.emplace_back();
                 c.tool = t;
                 c.triangle = h.triangle;
                 c.feature = uint8_t(h.feature);
@@ -313,7 +314,6 @@ void toolContactsOf(World& w, const ForceScratch& s, int i, ToolScratch& sc) {
                 c.force = f.force;
                 c.torque = f.torqueI;
                 c.couple = f.coupleJ;
-                fresh.push_back(c);
             }
         }
         old.swap(fresh);  // the scratch takes the old buffer: no copy, no allocation once warm

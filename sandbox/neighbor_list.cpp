@@ -62,12 +62,10 @@ void NeighborList::rowsHashed(const std::vector<Vec3>& x, const std::vector<doub
     // Candidate rows in parallel, each row sorted. Every thread appends its rows to its own flat
     // buffer (no allocation per row); the rows are then copied into place in i order, so the list is
     // the same for any thread count.
+    sc.prepareRows(n);
     std::vector<int>& rowLen = sc.rowLen;
     std::vector<int>& rowOffset = sc.rowOffset;
     std::vector<int>& rowThread = sc.rowThread;
-    rowLen.resize(size_t(n));
-    rowOffset.resize(size_t(n));
-    rowThread.resize(size_t(n));
     std::vector<std::vector<int>>& buffers = sc.buffers;
     auto row = [&](int i, std::vector<int>& buf, int tid) {
         const size_t begin = buf.size();
@@ -150,12 +148,10 @@ bool NeighborList::rowsDense(const std::vector<Vec3>& x, const std::vector<doubl
         for (int i = 0; i < n; ++i)
             items[size_t(fill[size_t(cellOf[size_t(i)])]++)] = {x[size_t(i)], radius[size_t(i)], i, clump[size_t(i)]};
     }
+    sc.prepareRows(n);
     std::vector<int>& rowLen = sc.rowLen;
     std::vector<int>& rowOffset = sc.rowOffset;
     std::vector<int>& rowThread = sc.rowThread;
-    rowLen.resize(size_t(n));
-    rowOffset.resize(size_t(n));
-    rowThread.resize(size_t(n));
     std::vector<std::vector<int>>& buffers = sc.buffers;
     const CellItem* it = items.data();
     const int* start = cellStart.data();

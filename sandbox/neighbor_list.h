@@ -81,6 +81,12 @@ private:
         std::vector<int> start, partner;
         std::vector<ContactHistory> history;
         std::vector<char> touching;
+        /// Sizes the per-row outputs of a candidate pass for n particles.
+        void prepareRows(int n) {
+            rowLen.resize(size_t(n));
+            rowOffset.resize(size_t(n));
+            rowThread.resize(size_t(n));
+        }
     } scratch_;
 };
 

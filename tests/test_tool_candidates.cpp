@@ -9,6 +9,7 @@
 
 #include "sandbox/scene.h"
 #include "sandbox/simulation.h"
+#include "tests/study_materials.h"
 
 namespace {
 
@@ -38,16 +39,11 @@ TEST_CASE("a moving wall and a moving box touch particles at rest when they come
     // begins at the first step n with n dt ≥ that time (the step where the overlap turns positive), to
     // within one step (rounding of the pose at that step). The skin is 0.125 mm; the tools travel
     // 2.5–7.5 mm (20–60 skins) before they touch.
-    const char* yaml = R"(
+    const std::string yaml = std::string(R"(
 contact_model: hertz_mindlin_epsd2
 gravity: [0, 0, 0]
 time: {dt: 5.0e-6, duration: 0.0100, impact_speed: 1.0, min_steps_per_contact: 8}
-materials:
-  zirconia: {youngs_modulus: 5.0e7, poisson_ratio: 0.3, density: 6000}
-  al6061: {youngs_modulus: 6.89e10, poisson_ratio: 0.33, density: 2700}
-interactions:
-  - {pair: [zirconia, zirconia], restitution: 0.5, friction: 0.3, rolling_friction: 0.05}
-  - {pair: [zirconia, al6061], restitution: 0.65, friction: 0.154, rolling_friction: 0.05}
+)") + rasp::test::kStudyMaterialsYaml + R"(
 particles:
   - list:
       material: zirconia

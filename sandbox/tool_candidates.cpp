@@ -58,7 +58,6 @@ void ToolCandidates::make(const World& w, const std::vector<Aabb>& toolBoxes, co
                              w.tools[size_t(t)].pose.axisPoint};
     listBuild_ = listBuild;
     skin_ = skin;
-    ++makes_;
 }
 
 }  // namespace rasp

@@ -37,9 +37,6 @@ public:
     /// The listed particles, ascending.
     const std::vector<int>& particles() const { return index_; }
 
-    /// Number of times the list was made (reported by the benchmarks' profile notes).
-    long long makes() const { return makes_; }
-
 private:
     struct ToolAtMake {
         Mat3 rotation;
@@ -51,7 +48,6 @@ private:
     std::vector<ToolAtMake> tools_;
     long long listBuild_ = -1;
     double skin_ = -1;
-    long long makes_ = 0;
 };
 
 }  // namespace rasp

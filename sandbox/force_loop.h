@@ -67,9 +67,9 @@ struct ForceScratch {
     std::vector<PairState> state;                  ///< the pair loop's packed copy of the particles
     std::vector<ToolLoad> blockLoads;              ///< [block][tool]
     // The tool loop's particles (tool_candidates.h). The host sets listBuild (NeighborList::builds) and
-    // skin before each tool loop; listBuild < 0 makes the loop visit every particle.
+    // skin before each force evaluation.
     ToolCandidates candidates;
-    long long listBuild = -1;
+    long long listBuild = 0;
     double skin = 0;
     std::vector<Aabb> toolBoxes;     ///< world AABB of each mesh tool this step
     std::vector<Vec3> planeNormals;  ///< world normal of each plane tool this step
@@ -225,23 +225,18 @@ inline void prepareToolLoop(World& w, ForceScratch& s) {
             s.toolBoxes[t].extend(tool.pose.rotation * corner + tool.pose.origin);
         }
     }
-    if (s.listBuild >= 0 && !s.candidates.valid(w, s.listBuild, s.skin))
+    if (!s.candidates.valid(w, s.listBuild, s.skin))
         s.candidates.make(w, s.toolBoxes, s.planeNormals, s.listBuild, s.skin);
 }
 
-/// Visited entries [lo, hi) for the particles [a, b): the candidates among them, or (the host gave no
-/// neighbour-list build, listBuild < 0) every particle. visitedParticle turns an entry into a particle.
+/// Visited entries [lo, hi) for the particles [a, b): the candidates among them. visitedParticle turns
+/// an entry into a particle.
 inline void toolVisitRange(const ForceScratch& s, int a, int b, int& lo, int& hi) {
-    if (s.listBuild < 0) {
-        lo = a;
-        hi = b;
-        return;
-    }
     const std::vector<int>& c = s.candidates.particles();
     lo = int(std::lower_bound(c.begin(), c.end(), a) - c.begin());
     hi = int(std::lower_bound(c.begin(), c.end(), b) - c.begin());
 }
-inline int visitedParticle(const ForceScratch& s, int k) { return s.listBuild < 0 ? k : s.candidates.particles()[size_t(k)]; }
+inline int visitedParticle(const ForceScratch& s, int k) { return s.candidates.particles()[size_t(k)]; }
 
 /// The tool contacts of particle i this step: geometry, history hand-over and kernel, stored in
 /// w.toolContacts[i] with the force and torque on the particle. It does not add them to w.force:
@@ -316,7 +311,29 @@ void toolContactsOf(World& w, const ForceScratch& s, int i, ToolScratch& sc) {
                 c.couple = f.coupleJ;
             }
         }
-        old.swap(fresh);  // the scratch takes the old buffer: no copy, no allocation once warm
+        // Copied, not swapped: each particle keeps its own buffer (no allocation once warm), so the
+        // buffers stay where the first sweep allocated them, in particle order. Swapping handed every
+        // particle its predecessor's buffer, scattering them over the heap: loading a particle's old
+        // contacts was then a cache miss, 40 % of the tool loop (perf, 40k bed, 2026-12-18).
+        old.assign(fresh.begin(), fresh.end());
+    }
+}
+
+/// toolContactsOf for the visited entries [lo, hi), with the old contacts of the entry two ahead
+/// prefetched: they are a cache miss each (one heap buffer per particle), which the ~100 ns of work per
+/// particle can hide.
+template <class Model>
+void toolContactsRange(World& w, const ForceScratch& s, int lo, int hi, ToolScratch& sc) {
+    const int* cand = s.candidates.particles().data();
+    constexpr int kAhead = 2;
+    for (int k = lo; k < hi; ++k) {
+        if (k + kAhead < hi) {
+            const std::vector<ToolContact>& next = w.toolContacts[size_t(cand[k + kAhead])];
+            const char* p = reinterpret_cast<const char*>(next.data());
+            const size_t bytes = next.size() * sizeof(ToolContact);
+            for (size_t b = 0; b < bytes; b += 64) __builtin_prefetch(p + b);
+        }
+        toolContactsOf<Model>(w, s, cand[k], sc);
     }
 }
 
@@ -411,7 +428,7 @@ void computeForces(World& w, NeighborList& nl, ForceScratch& s) {
         if (tools) {
             int lo, hi;
             toolVisitRange(s, 0, n, lo, hi);
-            for (int k = lo; k < hi; ++k) toolContactsOf<Model>(w, s, visitedParticle(s, k), s.toolScratch[0]);
+            toolContactsRange<Model>(w, s, lo, hi, s.toolScratch[0]);
             applyToolForces(w, s, lo, hi);
             for (int b = 0; b < nBlocks; ++b) toolBlockLoad(w, s, b);
             finishToolLoads(w, s, nBlocks);
@@ -433,8 +450,7 @@ void computeForces(World& w, NeighborList& nl, ForceScratch& s) {
         int toolLo = 0, toolHi = 0;
         if (tools) {
             toolVisitRange(s, lo, hi, toolLo, toolHi);
-            for (int k = toolLo; k < toolHi; ++k)
-                toolContactsOf<Model>(w, s, visitedParticle(s, k), s.toolScratch[size_t(t)]);
+            toolContactsRange<Model>(w, s, toolLo, toolHi, s.toolScratch[size_t(t)]);
         }
         busy += omp_get_wtime() - t0;
         if (T == maxThreads) nl.partition.addBusy(t, busy);

@@ -18,6 +18,15 @@ bool NeighborList::needsRebuild(const std::vector<Vec3>& x) const {
 }
 
 namespace {
+/// Resizes v to m, reserving a quarter more when it must reallocate: a list that grows by a few entries
+/// per build (a cutter compacting the bed) would otherwise reallocate, and fault in every page of a
+/// fresh multi-megabyte buffer, at each new maximum.
+template <class T>
+void growTo(std::vector<T>& v, size_t m) {
+    if (v.capacity() < m) v.reserve(m + m / 4);
+    v.resize(m);
+}
+
 inline uint64_t cellHash(int64_t ix, int64_t iy, int64_t iz) {
     // Large primes (Teschner et al. 2003, "Optimized spatial hashing for collision detection").
     return uint64_t(ix) * 73856093ULL ^ uint64_t(iy) * 19349663ULL ^ uint64_t(iz) * 83492791ULL;
@@ -245,10 +254,10 @@ void NeighborList::build(const std::vector<Vec3>& x, const std::vector<double>& 
     std::vector<char>& newTouching = sc.touching;
     // Every entry below is written exactly once (carried over, or zero), so no zero-fill first.
     const size_t m = size_t(newStart[n]);
-    newPartner.resize(m);
-    newHistory.resize(m);
-    newTouching.resize(m);
-    entryRow.resize(m);
+    growTo(newPartner, m);
+    growTo(newHistory, m);
+    growTo(newTouching, m);
+    growTo(entryRow, m);
     const bool haveOld = rowStart.size() == size_t(n + 1);
     xAtBuild.resize(size_t(n));
     particleLoop(n, [&](int i) {
@@ -261,19 +270,24 @@ void NeighborList::build(const std::vector<Vec3>& x, const std::vector<double>& 
         for (int k = newStart[i]; k < newStart[i + 1]; ++k) {
             entryRow[size_t(k)] = i;
             while (ko < koEnd && partner[ko] < newPartner[k]) ++ko;
-            if (ko < koEnd && partner[ko] == newPartner[k] && touching[ko]) {
-                newHistory[k] = history[ko];
-                newTouching[k] = 1;
-            } else {
-                newHistory[k] = ContactHistory{};
-                newTouching[k] = 0;
-            }
+            // A non-touching entry's history is never read: the pair loop zeroes it when the contact
+            // opens (force_loop.h), so only touching entries are copied.
+            const bool carry = ko < koEnd && partner[ko] == newPartner[k] && touching[ko];
+            if (carry) newHistory[k] = history[ko];
+            newTouching[k] = carry ? 1 : 0;
         }
     });
     rowStart.swap(newStart);
     partner.swap(newPartner);
     history.swap(newHistory);
     touching.swap(newTouching);
+    // The next build writes the scratch arrays (now the old list) up to its own size: grow them to this
+    // list's size now, so that their first-touch page faults are paid here, in the first build (before a
+    // run's step loop), not in a build of the loop. Measured on the cutter scene (300 steps, 145 builds):
+    // ~10 000 faults of ~10 µs each in the loop's second build, serial, 4 % of a two-thread run.
+    if (sc.partner.size() < partner.size()) growTo(sc.partner, partner.size());
+    if (sc.history.size() < history.size()) growTo(sc.history, history.size());
+    if (sc.touching.size() < touching.size()) growTo(sc.touching, touching.size());
     ++builds;
 }
 

@@ -278,7 +278,12 @@ void Simulation::saveRestart(const std::string& path, const std::string& observe
     o.pod(uint64_t(w.tools.size()));
     for (const Tool& t : w.tools) { o.pod(t.force); o.pod(t.torque); }
     const NeighborList& nl = neighbors_;
-    o.vec(nl.rowStart); o.vec(nl.partner); o.vec(nl.history); o.vec(nl.touching);
+    // A non-touching entry's history is stale and never read (neighbor_list.cpp, force_loop.h): written
+    // as zero, so that the file does not depend on what the entry held before.
+    std::vector<ContactHistory> history(nl.history.size());
+    for (size_t k = 0; k < history.size(); ++k)
+        if (nl.touching[k]) history[k] = nl.history[k];
+    o.vec(nl.rowStart); o.vec(nl.partner); o.vec(history); o.vec(nl.touching);
     o.vec(nl.xAtBuild);
     o.pod(nl.builds);
     o.str(observerBlob);

@@ -137,25 +137,60 @@ bool NeighborList::rowsDense(const std::vector<Vec3>& x, const std::vector<doubl
     BuildScratch& sc = scratch_;
     std::vector<int>& cellOf = sc.bucketItems;  // reused: cell of each particle
     std::vector<int>& cellStart = sc.bucketStart;
-    cellOf.resize(size_t(n));
-    cellStart.assign(nCells + 1, 0);
-    auto coord = [](double v, int m) { return std::min(m - 1, std::max(0, int(v))); };
-    for (int i = 0; i < n; ++i) {
-        const Vec3 c = (x[size_t(i)] - lo) * inv;
-        const int ix = coord(c.x(), nx), iy = coord(c.y(), ny), iz = coord(c.z(), nz);
-        cellOf[size_t(i)] = ix + nx * (iy + ny * iz);
-        cellStart[size_t(cellOf[size_t(i)]) + 1]++;
-    }
-    for (size_t c = 0; c < nCells; ++c) cellStart[c + 1] += cellStart[c];
-    // The particles in cell order (ascending i within a cell), with what the distance test reads, so
-    // that the candidates of a row of three cells are one contiguous run of memory.
     std::vector<CellItem>& items = sc.items;
+    cellOf.resize(size_t(n));
+    cellStart.resize(nCells + 1);
     items.resize(size_t(n));
-    {
-        std::vector<int>& fill = sc.fill;
-        fill.assign(cellStart.begin(), cellStart.end() - 1);
-        for (int i = 0; i < n; ++i)
-            items[size_t(fill[size_t(cellOf[size_t(i)])]++)] = {x[size_t(i)], radius[size_t(i)], i, clump[size_t(i)]};
+    // The particles in cell order (ascending i within a cell), with what the distance test reads, so
+    // that the candidates of a row of three cells are one contiguous run of memory: a counting sort,
+    // thread t over its equal share of the particles with its own counts. The cells' starts are the
+    // prefix sum over (cell, thread), so within a cell thread 0's particles come first, then thread
+    // 1's, each ascending: the same order as one thread, for any thread count. The scatter was the
+    // build's largest serial part (11 ns per particle of 18, cutter scene, 2026-12-18).
+    auto coord = [](double v, int m) { return std::min(m - 1, std::max(0, int(v))); };
+    auto sortPass = [&](int t, int T) {
+        std::vector<int>& count = sc.counts[size_t(t)];  // this thread's count, then its next slot, per cell
+        count.assign(nCells, 0);
+        const int a = ownedBegin(n, t, T), b = ownedBegin(n, t + 1, T);
+        for (int i = a; i < b; ++i) {
+            const Vec3 c = (x[size_t(i)] - lo) * inv;
+            const int ix = coord(c.x(), nx), iy = coord(c.y(), ny), iz = coord(c.z(), nz);
+            cellOf[size_t(i)] = ix + nx * (iy + ny * iz);
+            count[size_t(cellOf[size_t(i)])]++;
+        }
+#pragma omp barrier
+        // Prefix sum over the cells in T ranges: first each range's total, then its running sums.
+        const size_t c0 = size_t(ownedBegin(int(nCells), t, T)), c1 = size_t(ownedBegin(int(nCells), t + 1, T));
+        int total = 0;
+        for (int u = 0; u < T; ++u)
+            for (size_t c = c0; c < c1; ++c) total += sc.counts[size_t(u)][c];
+        sc.rangeTotal[size_t(t)] = total;
+#pragma omp barrier
+        int run = 0;
+        for (int u = 0; u < t; ++u) run += sc.rangeTotal[size_t(u)];
+        for (size_t c = c0; c < c1; ++c) {
+            cellStart[c] = run;
+            for (int u = 0; u < T; ++u) {
+                const int k = sc.counts[size_t(u)][c];
+                sc.counts[size_t(u)][c] = run;
+                run += k;
+            }
+        }
+#pragma omp barrier
+        for (int i = a; i < b; ++i)
+            items[size_t(count[size_t(cellOf[size_t(i)])]++)] = {x[size_t(i)], radius[size_t(i)], i, clump[size_t(i)]};
+    };
+    cellStart[nCells] = n;
+    // Below kParallelMin no OpenMP construct is entered (see below); the pass's barriers are then
+    // orphaned ones outside any region, which return at once.
+    const int sortThreads = n < kParallelMin ? 1 : std::max(1, omp_get_max_threads());
+    if (sc.counts.size() < size_t(sortThreads)) sc.counts.resize(size_t(sortThreads));
+    sc.rangeTotal.resize(size_t(sortThreads));
+    if (sortThreads == 1) {
+        sortPass(0, 1);
+    } else {
+#pragma omp parallel num_threads(sortThreads)
+        sortPass(omp_get_thread_num(), omp_get_num_threads());
     }
     sc.prepareRows(n);
     std::vector<int>& rowLen = sc.rowLen;
@@ -213,18 +248,26 @@ bool NeighborList::rowsDense(const std::vector<Vec3>& x, const std::vector<doubl
         buf.resize(len);
     };
     // Below kParallelMin no OpenMP construct is entered (a serialised region's barriers still cost
-    // futex system calls, see force_loop.h). Threads take contiguous shares.
+    // futex system calls, see force_loop.h). Threads take contiguous shares, balanced by their measured
+    // time (buildShares): the two vCPUs of this machine type often do not run at the same speed (two
+    // one-thread runs side by side: 7.8 and 5.9 M particle-steps/s, 2026-12-18), and with equal counts
+    // the faster one waited for the slower at every build.
     if (n < kParallelMin) {
         buffers.resize(1);
         rows(0, n, buffers[0], 0);
     } else {
-#pragma omp parallel
+        const int maxThreads = std::max(1, omp_get_max_threads());
+        buildShares.prepare(n, maxThreads);
+#pragma omp parallel num_threads(maxThreads)
         {
             const int T = omp_get_num_threads(), t = omp_get_thread_num();
 #pragma omp single
             buffers.resize(size_t(T));
-            rows(ownedBegin(n, t, T), ownedBegin(n, t + 1, T), buffers[size_t(t)], t);
+            const double t0 = omp_get_wtime();
+            rows(buildShares.begin(n, t, T), buildShares.begin(n, t + 1, T), buffers[size_t(t)], t);
+            if (T == maxThreads) buildShares.addBusy(t, omp_get_wtime() - t0);
         }
+        buildShares.rebalance();
     }
     return true;
 }
@@ -260,6 +303,7 @@ void NeighborList::build(const std::vector<Vec3>& x, const std::vector<double>& 
     growTo(entryRow, m);
     const bool haveOld = rowStart.size() == size_t(n + 1);
     xAtBuild.resize(size_t(n));
+    // The same shares as the candidate rows: each thread copies the rows it found, from its own buffer.
     particleLoop(n, [&](int i) {
         xAtBuild[size_t(i)] = x[size_t(i)];
         const int* src = buffers[size_t(rowThread[i])].data() + rowOffset[i];
@@ -276,7 +320,7 @@ void NeighborList::build(const std::vector<Vec3>& x, const std::vector<double>& 
             if (carry) newHistory[k] = history[ko];
             newTouching[k] = carry ? 1 : 0;
         }
-    });
+    }, &buildShares);
     rowStart.swap(newStart);
     partner.swap(newPartner);
     history.swap(newHistory);

@@ -48,6 +48,7 @@ public:
 
     std::vector<Vec3> xAtBuild;            ///< positions when last built (restart stores them)
     Partition partition;                   ///< the threads' shares of the particles (not stored)
+    Partition buildShares;                 ///< the threads' shares of a dense build (not stored)
     long long builds = 0;
 
     size_t entries() const { return partner.size(); }
@@ -75,7 +76,8 @@ private:
     struct BuildScratch {
         std::vector<int64_t> cx, cy, cz;
         std::vector<uint32_t> bucketOf;
-        std::vector<int> bucketStart, bucketItems, fill, rowLen, rowOffset, rowThread;
+        std::vector<int> bucketStart, bucketItems, fill, rowLen, rowOffset, rowThread, rangeTotal;
+        std::vector<std::vector<int>> counts;  ///< per thread, per cell: the dense build's counting sort
         std::vector<std::vector<int>> buffers;
         std::vector<CellItem> items;
         std::vector<int> start, partner;

@@ -8,7 +8,10 @@
 #include <random>
 #include <vector>
 
+#include "contact_models/hertz_mindlin_epsd2.h"
+#include "sandbox/force_loop.h"
 #include "sandbox/neighbor_list.h"
+#include "sandbox/world.h"
 
 namespace {
 
@@ -81,10 +84,11 @@ TEST_CASE("the neighbour list holds exactly the pairs within r_i + r_j + skin, o
     }
 }
 
-TEST_CASE("a rebuild carries the history of touching pairs over and starts every other entry from zero") {
+TEST_CASE("a rebuild carries the history of touching pairs over and marks every other entry not touching") {
     // Reference: the contract of NeighborList::build (neighbor_list.h): history is kept by (i, j) for
-    // pairs that were touching; new entries, and entries that were listed but not touching, start at
-    // zero.
+    // pairs that were touching; new entries, and entries that were listed but not touching, are marked
+    // not touching, and their history is not read (the pair loop starts it from zero when the contact
+    // opens: the next test).
     Cloud c = makeCloud(1500, 3u);
     rasp::NeighborList nl;
     nl.setSkin(2.5e-4);
@@ -112,9 +116,45 @@ TEST_CASE("a rebuild carries the history of touching pairs over and starts every
                 ++carried;
             } else {
                 CHECK(nl.touching[size_t(k)] == 0);
-                CHECK(nl.history[size_t(k)].shear.squaredNorm() == 0.0);
-                CHECK(nl.history[size_t(k)].slip == 0.0);
             }
         }
     CHECK(carried > 100);
+}
+
+TEST_CASE("a contact that opens on a listed entry starts from zero history, whatever the entry held") {
+    // Reference: Mindlin's tangential spring and the EPSD2 rolling spring start unstretched at first
+    // touch (physics.md §1; Ai et al. 2011): with no relative motion, one step leaves both springs at
+    // exactly zero and the force purely normal. The entry holds a stale history, as after a contact that
+    // closed, or a rebuild (which copies history only for touching entries).
+    using namespace rasp;
+    MaterialDef m{"zirconia", 5e7, 0.3, 6000};
+    PairDef pd;
+    pd.materialA = pd.materialB = "zirconia";
+    pd.restitution = 0.5;
+    pd.friction = 0.3;
+    pd.rollingFriction = 0.05;
+    const PairCoeffs coeffs = makePairCoeffs(m, m, pd);
+    const double r = 5e-4, mass = 6000 * 4.0 / 3.0 * 3.14159265358979323846 * r * r * r;
+    std::vector<PairState> ps(2);
+    ps[0] = {Vec3(0, 0, 0), r, Vec3::Zero(), 1.0 / mass, Vec3::Zero(), 0, 0};
+    ps[1] = {Vec3(0, 0, 2 * r - 1e-6), r, Vec3::Zero(), 1.0 / mass, Vec3::Zero(), 0, 0};  // 1 µm overlap
+    std::vector<int> rowStart{0, 1, 1}, entryRow{0}, partner{1};
+    std::vector<char> touching{0};
+    std::vector<ContactHistory> hist(1);
+    hist[0].shear = Vec3(1e-4, 2e-4, 0);     // stale: would give a tangential force of k_t |s|
+    hist[0].rolling = Vec3(1e-6, 0, 0);
+    hist[0].slip = 1e-3;
+    std::vector<Vec3> force(2), torque(2);
+    const PairArrays arrays{ps.data(), &coeffs, 1, 5e-6, rowStart.data(), entryRow.data(), partner.data(),
+                            touching.data(), hist.data(), force.data(), torque.data()};
+    std::vector<CrossTerm> cross;
+    pairRows<HertzMindlinEpsd2>(arrays, 0, 2, cross);
+    CHECK(touching[0] == 1);
+    CHECK(hist[0].shear.squaredNorm() == 0.0);
+    CHECK(hist[0].rolling.squaredNorm() == 0.0);
+    CHECK(hist[0].slip == 0.0);
+    CHECK(force[0].x() == 0.0);
+    CHECK(force[0].y() == 0.0);
+    CHECK(force[0].z() < 0.0);  // pushed away from particle 1, above it
+    CHECK(torque[0].squaredNorm() == 0.0);
 }

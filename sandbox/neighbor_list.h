@@ -35,14 +35,15 @@ public:
     bool needsRebuild(const std::vector<Vec3>& x) const;
 
     /// Rebuild from positions x; pairs with excluded(i,j) true (same clump) are left out.
-    /// Carries contact history over from the previous list.
+    /// Carries the history of touching entries over from the previous list; every other entry is marked
+    /// not touching, and its history is left as it is (the pair loop zeroes it when the contact opens).
     void build(const std::vector<Vec3>& x, const std::vector<double>& radius,
                const std::vector<int32_t>& clump);
 
     // CSR rows over i: partners partner[rowStart[i] .. rowStart[i+1]).
     std::vector<int> rowStart;
     std::vector<int> partner;
-    std::vector<ContactHistory> history;   ///< per entry
+    std::vector<ContactHistory> history;   ///< per entry; read only where touching
     std::vector<char> touching;            ///< per entry: in contact at the last force evaluation
     std::vector<int> entryRow;             ///< per entry: its row i (derived from rowStart, not stored)
 

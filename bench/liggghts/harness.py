@@ -95,6 +95,42 @@ def bed_box(hx, hy, kind):
     return [-hx - 1e-3, hx + 1e-3, -hy - 1e-3, hy + 1e-3, -1e-3, 0.08 if kind == "cutters" else 0.04]
 
 
+def ours_cmd(scene, threads, d, zc):
+    desc, yaml, bed, hx, hy, steps, kind = SCENES[scene]
+    cmd = ["/usr/bin/time", "-f", "%M", "-o", os.path.join(d, "rss_kib"), "build/sandbox", "run", yaml, "-o", d, "--quiet",
+           "--set", "threads=%d" % threads, "--set", "time.duration=%.9g" % (steps * DT)]
+    if kind == "cutters":
+        cmd += ["--set", "tools.5.position=[%.9g, %.9g, %.9g]" % (CUTTERS["xL"], CUTTERS["yL"], zc),
+                "--set", "tools.6.position=[%.9g, %.9g, %.9g]" % (CUTTERS["xR"], CUTTERS["yR"], zc)]
+    return cmd
+
+
+def side_by_side(scene, rep, out, zc):
+    """Two one-thread runs of ours at the same time: what this machine's two cores give two independent
+    processes at this moment (another tenant's load on a core shows here). Their summed rate over the
+    one-thread median is the ceiling for two threads over one."""
+    steps = SCENES[scene][5]
+    procs, dirs = [], []
+    for k in (0, 1):
+        d = os.path.join(out, "runs", "%s_side_by_side_%d_%d" % (scene, rep, k))
+        shutil.rmtree(d, ignore_errors=True)
+        os.makedirs(d)
+        f = open(os.path.join(d, "sandbox.out"), "w")
+        procs.append((subprocess.Popen(ours_cmd(scene, 1, d, zc), stdout=f, stderr=subprocess.STDOUT, cwd=ROOT,
+                                       env=dict(os.environ, OMP_NUM_THREADS="1")), f, d))
+    rates = []
+    for p, f, d in procs:
+        rc = p.wait()
+        f.close()
+        if rc != 0:
+            sys.exit("[bench] side-by-side run failed (exit %d), log %s:\n%s" % (rc, os.path.join(d, "sandbox.out"), tail(os.path.join(d, "sandbox.out"))))
+        s = json.load(open(os.path.join(d, "summary.json")))
+        if s["steps_this_run"] != steps:
+            sys.exit("[bench] %s: side-by-side run made %d steps, expected %d" % (d, s["steps_this_run"], steps))
+        rates.append(s["particle_steps_per_second"])
+    return {"code": "side_by_side", "scene": scene, "threads": 1, "rep": rep, "psps": rates}
+
+
 def ours(scene, threads, rep, out, zc):
     desc, yaml, bed, hx, hy, steps, kind = SCENES[scene]
     d = os.path.join(out, "runs", "%s_t%d_ours_%d" % (scene, threads, rep))
@@ -102,11 +138,7 @@ def ours(scene, threads, rep, out, zc):
     if not reuse:
         shutil.rmtree(d, ignore_errors=True)
         os.makedirs(d)
-    cmd = ["/usr/bin/time", "-f", "%M", "-o", os.path.join(d, "rss_kib"), "build/sandbox", "run", yaml, "-o", d, "--quiet",
-           "--set", "threads=%d" % threads, "--set", "time.duration=%.9g" % (steps * DT)]
-    if kind == "cutters":
-        cmd += ["--set", "tools.5.position=[%.9g, %.9g, %.9g]" % (CUTTERS["xL"], CUTTERS["yL"], zc),
-                "--set", "tools.6.position=[%.9g, %.9g, %.9g]" % (CUTTERS["xR"], CUTTERS["yR"], zc)]
+    cmd = ours_cmd(scene, threads, d, zc)
     env = dict(os.environ, OMP_NUM_THREADS=str(threads))
     wall = run(cmd, d, "sandbox", env) if not reuse else None
     s = json.load(open(os.path.join(d, "summary.json")))
@@ -251,6 +283,7 @@ def main():
     ap.add_argument("--dual-rasp", action="store_true")
     ap.add_argument("--out", default="out/bench/liggghts")
     ap.add_argument("--reuse", action="store_true", help="reuse complete run folders of an interrupted benchmark")
+    ap.add_argument("--no-side-by-side", action="store_true", help="skip the two concurrent one-thread runs per repeat")
     o = ap.parse_args()
     global REUSE
     REUSE = o.reuse
@@ -285,6 +318,11 @@ def main():
                 recs[-1]["loadavg_after"] = open("/proc/loadavg").read().split()[:3]
                 log("  LIGGGHTS %s particle-steps/s (loop %.1f s)" % (fmt_rate(recs[-1]["psps"]), recs[-1]["loop_s"]))
                 uptimes.append(open("/proc/loadavg").read().split()[:3])
+        if 1 in threads and 2 in threads and not o.no_side_by_side:
+            for rep in range(o.repeats):
+                log("%s  two one-thread runs of ours side by side, repeat %d/%d" % (s, rep + 1, o.repeats))
+                recs.append(side_by_side(s, rep, out, zc))
+                log("  %s and %s particle-steps/s" % tuple(fmt_rate(x) for x in recs[-1]["psps"]))
 
     write_report(o, out, scenes, threads, recs, [], uptimes, t_start)
     dual = []
@@ -329,7 +367,9 @@ def write_report(o, out, scenes, threads, recs, dual, uptimes, t_start, final=Fa
         for s in scenes:
             r1 = next(r for r in rows if r["scene"] == s and r["threads"] == 1)
             r2 = next(r for r in rows if r["scene"] == s and r["threads"] == 2)
-            scaling.append({"scene": s, "ours": r2["ours_psps"] / r1["ours_psps"], "liggghts": r2["liggghts_psps"] / r1["liggghts_psps"]})
+            sbs = [sum(r["psps"]) for r in recs if r["scene"] == s and r["code"] == "side_by_side"]
+            scaling.append({"scene": s, "ours": r2["ours_psps"] / r1["ours_psps"], "liggghts": r2["liggghts_psps"] / r1["liggghts_psps"],
+                            "side_by_side": med(sbs) / r1["ours_psps"] if sbs else None})
     # memory per particle from the slope of the scaling beds (removes the fixed cost of the process)
     slope = {}
     if "c10k" in scenes and "c160k" in scenes:
@@ -384,9 +424,13 @@ def markdown(rep, scenes):
             r["ratio"], r["ours_bytes_per_particle"], r["liggghts_bytes_per_particle"]))
     L += ["", "(in brackets: the slowest and the fastest of the repeats)", ""]
     if rep["scaling_2_over_1"]:
-        L += ["Two threads (ranks) over one, medians:", "", "| scene | ours | LIGGGHTS |", "|---|---|---|"]
+        L += ["Two threads (ranks) over one, medians. Last column: two one-thread runs of ours side by side, their summed "
+              "rate over ours at one thread: what the machine's two cores gave two independent processes during this "
+              "benchmark (2.00 on an idle machine; lower when another tenant loads a core).", "",
+              "| scene | ours | LIGGGHTS | two one-thread runs side by side |", "|---|---|---|---|"]
         for s in rep["scaling_2_over_1"]:
-            L.append("| %s | %.2f | %.2f |" % (s["scene"], s["ours"], s["liggghts"]))
+            L.append("| %s | %.2f | %.2f | %s |" % (s["scene"], s["ours"], s["liggghts"],
+                                                  "%.2f" % s["side_by_side"] if s.get("side_by_side") else "not run"))
         L.append("")
     cs = [r for r in rep["rows"] if r["scene"] in ("c10k", "a40k", "c160k")]
     if len({r["scene"] for r in cs}) > 1:
@@ -408,7 +452,9 @@ def markdown(rep, scenes):
                 L.append("- %s, %d thread(s): ours / LIGGGHTS = %.2f (target >= 2): %s" % (s, tt, rr[s]["ratio"], "met" if rr[s]["ratio"] >= 2 else "NOT met"))
     for s in rep["scaling_2_over_1"]:
         if s["scene"][0] in "ab":
-            L.append("- %s: ours 2 threads / 1 thread = %.2f (target >= 1.8): %s" % (s["scene"], s["ours"], "met" if s["ours"] >= 1.8 else "NOT met"))
+            L.append("- %s: ours 2 threads / 1 thread = %.2f (target >= 1.8): %s%s" % (
+                s["scene"], s["ours"], "met" if s["ours"] >= 1.8 else "NOT met",
+                " (two one-thread runs side by side: %.2f)" % s["side_by_side"] if s.get("side_by_side") else ""))
     L += ["", "Physics check (medians over each code's runs of the scene, both thread counts; the same analysis of "
           "both codes' final states):", "", "| scene | quantity | ours | LIGGGHTS | tolerance | |", "|---|---|---|---|---|---|"]
     for s in scenes:

@@ -209,11 +209,7 @@ double estimateNoiseFromSecondDifferences(const Measurement& m) {
     if (d2.size() < 3) return std::numeric_limits<double>::quiet_NaN();
     // Robust spread about the median: the smooth part (−g h², slowly varying with drag) is near
     // constant, the bounce triples are outliers.
-    const double med = percentile(d2, 50);
-    std::vector<double> dev(d2.size());
-    for (size_t k = 0; k < d2.size(); ++k) dev[k] = std::abs(d2[k] - med);
-    const double mad = percentile(dev, 50);
-    return 1.4826 * mad / std::sqrt(6.0);
+    return robustSigma(d2) / std::sqrt(6.0);
 }
 
 Json diagnoseDropTest(const Measurement& m, const DiagnoseSettings& settings) {

@@ -324,10 +324,7 @@ double estimateNoiseFromThirdDifferences(const Measurement& m) {
         }
     }
     if (d3.size() < 3) return std::numeric_limits<double>::quiet_NaN();
-    const double med = percentile(d3, 50);
-    std::vector<double> dev(d3.size());
-    for (size_t k = 0; k < d3.size(); ++k) dev[k] = std::abs(d3[k] - med);
-    return 1.4826 * percentile(dev, 50) / std::sqrt(20.0);
+    return robustSigma(d3) / std::sqrt(20.0);
 }
 
 Json diagnoseFlowTracks(const Measurement& m, const DiagnoseSettings& settings) {

@@ -37,6 +37,8 @@ struct Partition {
     std::vector<int> cut;       ///< cut[0] = 0 ≤ cut[1] ≤ … ≤ cut[T] = n
     std::vector<double> busy;   ///< per thread: seconds in the force loops since the last rebalance
     int stepsMeasured = 0;
+    std::vector<double> rate;   ///< rebalance's scratch (kept: no allocation in the step loop)
+    std::vector<int> next;      ///< rebalance's scratch
 
     /// First index of thread t's share; equal counts if this partition is for another n or T.
     int begin(int n, int t, int T) const {
@@ -65,7 +67,7 @@ struct Partition {
         if (T < 2 || ++stepsMeasured < kRebalanceSteps) return;
         stepsMeasured = 0;
         const int n = cut[size_t(T)];
-        std::vector<double> rate(static_cast<size_t>(T));
+        rate.resize(size_t(T));
         double total = 0;
         for (int t = 0; t < T; ++t) {
             const double count = cut[size_t(t) + 1] - cut[size_t(t)];
@@ -74,7 +76,7 @@ struct Partition {
             total += rate[size_t(t)];
         }
         double acc = 0;
-        std::vector<int> next(cut);
+        next.assign(cut.begin(), cut.end());
         for (int t = 1; t < T; ++t) {
             acc += rate[size_t(t) - 1] / total;
             next[size_t(t)] = int(0.5 * cut[size_t(t)] + 0.5 * acc * n);

@@ -125,6 +125,14 @@ double percentileOfSorted(const std::vector<double>& sorted, double p) {
     return hf7(sorted, p);
 }
 
+double robustSigma(const std::vector<double>& values) {
+    if (values.empty()) return kNaN;
+    const double med = percentile(values, 50);
+    std::vector<double> dev(values.size());
+    for (size_t k = 0; k < values.size(); ++k) dev[k] = std::abs(values[k] - med);
+    return 1.4826 * percentile(dev, 50);
+}
+
 double sampleMean(const std::vector<double>& values) {
     requireFinite(values, "sampleMean");
     if (values.empty()) return kNaN;

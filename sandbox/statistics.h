@@ -59,6 +59,10 @@ double percentile(std::vector<double> sortedOrNot, double p);
 /// Same as percentile() for values already sorted ascending (not checked); no copy.
 double percentileOfSorted(const std::vector<double>& sorted, double p);
 
+/// Robust standard deviation: 1.4826 × the median absolute deviation from the median (the factor makes
+/// it σ for normal data; Rousseeuw & Croux 1993). NaN for empty input.
+double robustSigma(const std::vector<double>& values);
+
 /// Arithmetic mean; NaN for empty input. Usable as a bootstrap statistic.
 double sampleMean(const std::vector<double>& values);
 

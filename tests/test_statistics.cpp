@@ -497,3 +497,12 @@ TEST_CASE("bootstrap rejects empty samples and bad arguments") {
     const Statistic bad = [](const std::vector<double>&) { return kNaN; };
     CHECK_THROWS_AS(bootstrapCI(x, bad, 100, 0.95, 1), InputError);
 }
+
+TEST_CASE("robust sigma is 1.4826 times the median absolute deviation, worked by hand, and ignores an outlier") {
+    // {1, 2, 3, 4, 100}: median 3, absolute deviations {2, 1, 0, 1, 97}, their median 1 (Rousseeuw &
+    // Croux 1993: σ ≈ 1.4826 MAD for normal data). The outlier 100 moves the sample std to 43.6, not this.
+    CHECK(rasp::robustSigma({1, 2, 3, 4, 100}) == doctest::Approx(1.4826).epsilon(1e-12));
+    // Even count: median of {0, 1, 3, 10} is 2; deviations {2, 1, 1, 8}, their median 1.5.
+    CHECK(rasp::robustSigma({10, 0, 3, 1}) == doctest::Approx(1.4826 * 1.5).epsilon(1e-12));
+    CHECK(std::isnan(rasp::robustSigma({})));
+}

@@ -133,7 +133,7 @@ def side_by_side(scene, rep, out, zc):
 
 def ours(scene, threads, rep, out, zc):
     desc, yaml, bed, hx, hy, steps, kind = SCENES[scene]
-    d = os.path.join(out, "runs", "%s_t%d_ours_%d" % (scene, threads, rep))
+    d = os.path.join(out, "runs", "%s_t%d_ours_%s" % (scene, threads, rep))
     reuse = REUSE and os.path.exists(os.path.join(d, "summary.json")) and os.path.exists(os.path.join(d, "rss_kib"))
     if not reuse:
         shutil.rmtree(d, ignore_errors=True)
@@ -173,7 +173,7 @@ def our_loads(path):
 
 def liggghts(scene, ranks, rep, out, zc, n0):
     desc, yaml, bed, hx, hy, steps, kind = SCENES[scene]
-    d = os.path.join(out, "runs", "%s_t%d_liggghts_%d" % (scene, ranks, rep))
+    d = os.path.join(out, "runs", "%s_t%d_liggghts_%s" % (scene, ranks, rep))
     reuse = REUSE and os.path.exists(os.path.join(d, "final.dump")) and "Loop time" in tail(os.path.join(d, "log.liggghts"), 40)
     if not reuse:
         shutil.rmtree(d, ignore_errors=True)
@@ -308,6 +308,12 @@ def main():
         data = os.path.join(out, "data", s + ".data")
         subprocess.check_call([PY, BEDS, "data", os.path.join(ROOT, bed), data, "--box", *map(str, bed_box(hx, hy, kind))])
         n0[s] = sum(1 for _ in open(os.path.join(ROOT, bed))) - 1
+        if s == scenes[0] and not o.reuse:
+            # One unrecorded run of each code first: the first runs after an idle spell came out up to 25 %
+            # slower than the next ones (a20k, 2026-12-18: 6.35 and 6.98, then 8.42 M), for either code.
+            log("%s  warm-up, not recorded: ours, then LIGGGHTS, one thread/rank" % s)
+            ours(s, 1, "warmup", out, zc)
+            liggghts(s, 1, "warmup", out, zc, n0[s])
         for t in threads:
             for rep in range(o.repeats):
                 log("%s  %d thread(s)/rank(s)  repeat %d/%d: ours" % (s, t, rep + 1, o.repeats))

@@ -360,9 +360,14 @@ def write_report(o, out, scenes, threads, recs, dual, uptimes, t_start, final=Fa
             a = [r for r in recs if r["scene"] == s and r["threads"] == t and r["code"] == "ours"]
             b = [r for r in recs if r["scene"] == s and r["threads"] == t and r["code"] == "liggghts"]
             pa, pb = med([r["psps"] for r in a]), med([r["psps"] for r in b])
+            # Each repeat's ours / LIGGGHTS, the two runs made one after the other: the machine's drift
+            # over minutes cancels within a pair (the ratio of the medians mixes repeats made minutes apart).
+            byrep = {r["rep"]: r["psps"] for r in b}
+            pairs = [r["psps"] / byrep[r["rep"]] for r in a if r["rep"] in byrep]
             rows.append({"scene": s, "threads": t, "particles": a[0]["particles"], "steps": a[0]["steps"],
                          "ours_psps": pa, "ours_psps_runs": [r["psps"] for r in a],
                          "liggghts_psps": pb, "liggghts_psps_runs": [r["psps"] for r in b], "ratio": pa / pb,
+                         "pair_ratios": pairs, "pair_ratio_median": med(pairs),
                          "ours_bytes_per_particle": med([r["rss_kib"] for r in a]) * 1024 / a[0]["particles"],
                          "liggghts_bytes_per_particle": med([r["rss_kib"] for r in b]) * 1024 / b[0]["particles"],
                          "ours_ns_per_particle_step": 1e9 / pa, "liggghts_ns_per_particle_step": 1e9 / pb})
@@ -420,15 +425,19 @@ def markdown(rep, scenes):
                                   ", ".join("/".join(u) for u in rep["load_averages_during_run"][::max(1, len(rep["load_averages_during_run"]) // 6)])),
          "", "Step-loop particle-steps/s (ours: summary.json; LIGGGHTS: its \"Loop time\" line), peak resident memory "
          "per particle (/usr/bin/time; two ranks: the sum of both ranks' peaks). Threads = OpenMP threads for ours, MPI ranks for LIGGGHTS.", "",
-         "| scene | particles | steps | threads | ours | LIGGGHTS | ours / LIGGGHTS | ours B/particle | LIGGGHTS B/particle |",
-         "|---|---|---|---|---|---|---|---|---|"]
+         "| scene | particles | steps | threads | ours | LIGGGHTS | ours / LIGGGHTS | per pair (median) | ours B/particle | LIGGGHTS B/particle |",
+         "|---|---|---|---|---|---|---|---|---|---|"]
     for r in rep["rows"]:
-        L.append("| %s | %d | %d | %d | %s (%s) | %s (%s) | **%.2f** | %.0f | %.0f |" % (
+        L.append("| %s | %d | %d | %d | %s (%s) | %s (%s) | **%.2f** | %.2f (%s) | %.0f | %.0f |" % (
             SCENES[r["scene"]][0], r["particles"], r["steps"], r["threads"], fmt_rate(r["ours_psps"]),
             "–".join("%.2f" % (x / 1e6) for x in (min(r["ours_psps_runs"]), max(r["ours_psps_runs"]))),
             fmt_rate(r["liggghts_psps"]), "–".join("%.2f" % (x / 1e6) for x in (min(r["liggghts_psps_runs"]), max(r["liggghts_psps_runs"]))),
-            r["ratio"], r["ours_bytes_per_particle"], r["liggghts_bytes_per_particle"]))
-    L += ["", "(in brackets: the slowest and the fastest of the repeats)", ""]
+            r["ratio"], r["pair_ratio_median"],
+            "–".join("%.2f" % x for x in (min(r["pair_ratios"]), max(r["pair_ratios"]))) if r["pair_ratios"] else "–",
+            r["ours_bytes_per_particle"], r["liggghts_bytes_per_particle"]))
+    L += ["", "(in brackets: the slowest and the fastest of the repeats. \"ours / LIGGGHTS\" is the ratio of the medians; "
+          "\"per pair\" the median of each repeat's ratio, ours and LIGGGHTS run one after the other, in which the "
+          "machine's drift over minutes cancels. The targets below are judged on both.)", ""]
     if rep["scaling_2_over_1"]:
         L += ["Two threads (ranks) over one, medians. Last column: two one-thread runs of ours side by side, their summed "
               "rate over ours at one thread: what the machine's two cores gave two independent processes during this "
@@ -455,7 +464,9 @@ def markdown(rep, scenes):
             continue
         for tt, rr in ((1, t), (2, t2)):
             if s in rr:
-                L.append("- %s, %d thread(s): ours / LIGGGHTS = %.2f (target >= 2): %s" % (s, tt, rr[s]["ratio"], "met" if rr[s]["ratio"] >= 2 else "NOT met"))
+                q, pq = rr[s]["ratio"], rr[s]["pair_ratio_median"]
+                L.append("- %s, %d thread(s): ours / LIGGGHTS = %.2f, per pair %.2f (target >= 2): %s" % (
+                    s, tt, q, pq, "met" if min(q, pq) >= 2 else ("met per pair only" if pq >= 2 else ("met on the medians only" if q >= 2 else "NOT met"))))
     for s in rep["scaling_2_over_1"]:
         if s["scene"][0] in "ab":
             L.append("- %s: ours 2 threads / 1 thread = %.2f (target >= 1.8): %s%s" % (

@@ -295,7 +295,8 @@ void NeighborList::build(const std::vector<Vec3>& x, const std::vector<double>& 
     std::vector<int>& newPartner = sc.partner;
     std::vector<ContactHistory>& newHistory = sc.history;
     std::vector<char>& newTouching = sc.touching;
-    // Every entry below is written exactly once (carried over, or zero), so no zero-fill first.
+    // Partner, touching flag and row are written once per entry and the history only where it is
+    // carried over, so no zero-fill first.
     const size_t m = size_t(newStart[n]);
     growTo(newPartner, m);
     growTo(newHistory, m);
@@ -328,7 +329,8 @@ void NeighborList::build(const std::vector<Vec3>& x, const std::vector<double>& 
     // The next build writes the scratch arrays (now the old list) up to its own size: grow them to this
     // list's size now, so that their first-touch page faults are paid here, in the first build (before a
     // run's step loop), not in a build of the loop. Measured on the cutter scene (300 steps, 145 builds):
-    // ~10 000 faults of ~10 µs each in the loop's second build, serial, 4 % of a two-thread run.
+    // ~10 000 faults in the loop's second build, serial; the build's serial set-up fell from 0.14 to
+    // 0.08 s of a 2.6 s two-thread run.
     if (sc.partner.size() < partner.size()) growTo(sc.partner, partner.size());
     if (sc.history.size() < history.size()) growTo(sc.history, history.size());
     if (sc.touching.size() < touching.size()) growTo(sc.touching, touching.size());

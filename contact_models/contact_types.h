@@ -46,7 +46,7 @@ struct ContactHistory {
     Vec3 shear = Vec3::Zero();   ///< tangential spring displacement s [m]
     Vec3 rolling = Vec3::Zero(); ///< EPSD2 rolling spring moment M_r [N·m]
     double impactSpeed = 0;      ///< normal approach speed at first touch [m/s] (velocity-dependent e)
-    double slip = 0;             ///< slip since the contact last stuck [m] (slip-weakening friction)
+    double slip = 0;             ///< slip since the contact last stuck [m] (kept only for slip-weakening pairs)
 };
 
 /// Forces of one contact. The host applies force to i and −force to j.

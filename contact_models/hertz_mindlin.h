@@ -71,7 +71,7 @@ inline Vec3 tangential(const PairCoeffs& p, const Stiffness& k, const Vec3& n, c
         // while sliding (LIGGGHTS convention), so |F_t| = μ F_n exactly. The cut is this step's slip.
         const double fs = std::sqrt(fs2);
         const double scale = fCrit / fs;
-        h.slip += (fs - fCrit) / k.st;
+        if (p.invWeakeningDistance > 0) h.slip += (fs - fCrit) / k.st;  // only slip weakening reads it
         h.shear *= scale;
         return fSpring * scale;
     }

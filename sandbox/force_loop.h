@@ -147,8 +147,13 @@ void pairRows(const PairArrays& arrays, int lo, int hi, std::vector<CrossTerm>& 
             hits += in;
         }
         top = bottom;
-        // Pass 2: the contacts, in the same order.
+        // Pass 2: the contacts, in the same order. The history of the contact kPrefetch ahead is
+        // prefetched: the touching entries are a sparse, descending walk through the 64-byte histories,
+        // and the load of the shear spring was the loop's hottest stall (perf annotate, 7 % of its
+        // samples). 40k bed, alternated pairs: 1.08× at one thread, 1.03× at two (2026-12-21).
+        constexpr int kPrefetch = 6;
         for (int q = 0; q < hits; ++q) {
+            if (q + kPrefetch < hits) __builtin_prefetch(&hist[hitEntry[q + kPrefetch]], 1, 3);
             const int k = hitEntry[q];
             const int i = entryRow[k];
             const int j = partner[k];

@@ -95,9 +95,25 @@ def bed_box(hx, hy, kind):
     return [-hx - 1e-3, hx + 1e-3, -hy - 1e-3, hy + 1e-3, -1e-3, 0.08 if kind == "cutters" else 0.04]
 
 
-def ours_cmd(scene, threads, d, zc):
+def pin(threads, rep):
+    """One-thread runs go to one core, the same for both codes of a repeat (taskset), alternating cores
+    0 and 1 over the repeats: the two vCPUs of this VM do not run at the same speed (2026-12-21, the
+    40k bed pinned, alternated: 7.9-8.1 M particle-steps/s on core 0, 8.5-9.0 M on core 1), and an
+    unpinned run lands on either, so a pair could compare one code on the fast core with the other on
+    the slow one. Two threads/ranks use both cores, each code as it places them by default (OpenMP
+    threads unbound; Open MPI binds its two ranks to one core each)."""
+    if threads != 1 or (os.cpu_count() or 1) < 2:
+        return []
+    return ["taskset", "-c", str(core_of(rep))]
+
+
+def core_of(rep):
+    return rep % 2 if isinstance(rep, int) else 0
+
+
+def ours_cmd(scene, threads, d, zc, rep=0):
     desc, yaml, bed, hx, hy, steps, kind = SCENES[scene]
-    cmd = ["/usr/bin/time", "-f", "%M", "-o", os.path.join(d, "rss_kib"), "build/sandbox", "run", yaml, "-o", d, "--quiet",
+    cmd = pin(threads, rep) + ["/usr/bin/time", "-f", "%M", "-o", os.path.join(d, "rss_kib"), "build/sandbox", "run", yaml, "-o", d, "--quiet",
            "--set", "threads=%d" % threads, "--set", "time.duration=%.9g" % (steps * DT)]
     if kind == "cutters":
         cmd += ["--set", "tools.5.position=[%.9g, %.9g, %.9g]" % (CUTTERS["xL"], CUTTERS["yL"], zc),
@@ -108,7 +124,7 @@ def ours_cmd(scene, threads, d, zc):
 def side_by_side(scene, rep, out, zc):
     """Two one-thread runs of ours at the same time: what this machine's two cores give two independent
     processes at this moment (another tenant's load on a core shows here). Their summed rate over the
-    one-thread median is the ceiling for two threads over one."""
+    one-thread median is the ceiling for two threads over one. Run k is pinned to core k."""
     steps = SCENES[scene][5]
     procs, dirs = [], []
     for k in (0, 1):
@@ -116,7 +132,7 @@ def side_by_side(scene, rep, out, zc):
         shutil.rmtree(d, ignore_errors=True)
         os.makedirs(d)
         f = open(os.path.join(d, "sandbox.out"), "w")
-        procs.append((subprocess.Popen(ours_cmd(scene, 1, d, zc), stdout=f, stderr=subprocess.STDOUT, cwd=ROOT,
+        procs.append((subprocess.Popen(ours_cmd(scene, 1, d, zc, k), stdout=f, stderr=subprocess.STDOUT, cwd=ROOT,
                                        env=dict(os.environ, OMP_NUM_THREADS="1")), f, d))
     rates = []
     for p, f, d in procs:
@@ -138,13 +154,14 @@ def ours(scene, threads, rep, out, zc):
     if not reuse:
         shutil.rmtree(d, ignore_errors=True)
         os.makedirs(d)
-    cmd = ours_cmd(scene, threads, d, zc)
+    cmd = ours_cmd(scene, threads, d, zc, rep)
     env = dict(os.environ, OMP_NUM_THREADS=str(threads))
     wall = run(cmd, d, "sandbox", env) if not reuse else None
     s = json.load(open(os.path.join(d, "summary.json")))
     if s["steps_this_run"] != steps:
         sys.exit("[bench] %s: our run made %d steps, expected %d (dt or duration mismatch)" % (d, s["steps_this_run"], steps))
-    rec = {"code": "ours", "scene": scene, "threads": threads, "rep": rep, "dir": os.path.relpath(d, ROOT),
+    rec = {"code": "ours", "scene": scene, "threads": threads, "rep": rep, "core": core_of(rep) if pin(threads, rep) else None,
+           "dir": os.path.relpath(d, ROOT),
            "particles": s["particles"], "steps": s["steps_this_run"], "loop_s": s["step_loop_wall_time_s"],
            "psps": s["particle_steps_per_second"], "wall_s": wall, "rss_kib": read_rss_kib(os.path.join(d, "rss_kib")),
            "summary_peak_memory_mib": s["peak_memory_mib"], "neighbor_list_builds": s["neighbor_list_builds"]}
@@ -193,7 +210,7 @@ def liggghts(scene, ranks, rep, out, zc, n0):
         args += ["-var", k, "%.9g" % val if isinstance(val, float) else str(val)]
     env = dict(os.environ, OMP_NUM_THREADS="1", OMPI_ALLOW_RUN_AS_ROOT="1", OMPI_ALLOW_RUN_AS_ROOT_CONFIRM="1")
     if ranks == 1:
-        cmd = ["/usr/bin/time", "-f", "%M", "-o", os.path.join(d, "rss_kib.0"), "liggghts"] + args
+        cmd = pin(1, rep) + ["/usr/bin/time", "-f", "%M", "-o", os.path.join(d, "rss_kib.0"), "liggghts"] + args
     else:
         # each rank measures its own peak RSS; the peaks are added (an upper bound of the joint peak)
         wrap = 'exec /usr/bin/time -f %M -o "$0/rss_kib.$OMPI_COMM_WORLD_RANK" liggghts "$@"'
@@ -208,7 +225,8 @@ def liggghts(scene, ranks, rep, out, zc, n0):
         sys.exit("[bench] %s: LIGGGHTS ran %d steps on %d procs, expected %d on %d" % (lg, msteps, procs, steps, ranks))
     rss = sum(read_rss_kib(os.path.join(d, "rss_kib.%d" % r)) for r in range(ranks))
     mem = re.findall(r"Memory usage per processor = ([0-9.]+) Mbytes", text)
-    rec = {"code": "liggghts", "scene": scene, "threads": ranks, "rep": rep, "dir": os.path.relpath(d, ROOT),
+    rec = {"code": "liggghts", "scene": scene, "threads": ranks, "rep": rep, "core": core_of(rep) if pin(ranks, rep) else None,
+           "dir": os.path.relpath(d, ROOT),
            "particles": n0, "particles_at_end": natoms, "steps": msteps, "loop_s": loop, "psps": msteps * n0 / loop,
            "wall_s": wall, "rss_kib": rss, "log_memory_per_proc_mb": float(mem[-1]) if mem else None}
     nb = re.findall(r"Neighbor list builds = (\d+)", text)
@@ -368,6 +386,9 @@ def write_report(o, out, scenes, threads, recs, dual, uptimes, t_start, final=Fa
                          "ours_psps": pa, "ours_psps_runs": [r["psps"] for r in a],
                          "liggghts_psps": pb, "liggghts_psps_runs": [r["psps"] for r in b], "ratio": pa / pb,
                          "pair_ratios": pairs, "pair_ratio_median": med(pairs),
+                         "by_core": {str(c): {"ours": med([r["psps"] for r in a if r.get("core") == c]),
+                                              "liggghts": med([r["psps"] for r in b if r.get("core") == c])}
+                                     for c in sorted({r.get("core") for r in a if r.get("core") is not None})},
                          "ours_bytes_per_particle": med([r["rss_kib"] for r in a]) * 1024 / a[0]["particles"],
                          "liggghts_bytes_per_particle": med([r["rss_kib"] for r in b]) * 1024 / b[0]["particles"],
                          "ours_ns_per_particle_step": 1e9 / pa, "liggghts_ns_per_particle_step": 1e9 / pb})
@@ -437,7 +458,16 @@ def markdown(rep, scenes):
             r["ours_bytes_per_particle"], r["liggghts_bytes_per_particle"]))
     L += ["", "(in brackets: the slowest and the fastest of the repeats. \"ours / LIGGGHTS\" is the ratio of the medians; "
           "\"per pair\" the median of each repeat's ratio, ours and LIGGGHTS run one after the other, in which the "
-          "machine's drift over minutes cancels. The targets below are judged on both.)", ""]
+          "machine's drift over minutes cancels. The targets below are judged on both. One thread/rank: both codes "
+          "of a repeat run on the same core (taskset), the repeats alternating cores 0 and 1.)", ""]
+    core_rows = [r for r in rep["rows"] if r.get("by_core")]
+    if core_rows:
+        L += ["One thread/rank by core (medians of the repeats on that core):", "",
+              "| scene | core | ours | LIGGGHTS | ours / LIGGGHTS |", "|---|---|---|---|---|"]
+        for r in core_rows:
+            for c, v in r["by_core"].items():
+                L.append("| %s | %s | %s | %s | %.2f |" % (r["scene"], c, fmt_rate(v["ours"]), fmt_rate(v["liggghts"]), v["ours"] / v["liggghts"]))
+        L.append("")
     if rep["scaling_2_over_1"]:
         L += ["Two threads (ranks) over one, medians. Last column: two one-thread runs of ours side by side, their summed "
               "rate over ours at one thread: what the machine's two cores gave two independent processes during this "

@@ -31,10 +31,17 @@ struct CrossTerm {
     Vec3 torque;   ///< on j [N·m]
 };
 
+/// A hit of one tool.
+struct ToolHit {
+    TriangleHit hit;
+    int tool;
+};
+
 /// Per-thread scratch of the tool loop, so that the per-particle body allocates nothing in the steady
 /// state.
 struct ToolScratch {
-    std::vector<TriangleHit> hits;
+    std::vector<TriangleHit> hits;  ///< one mesh tool's hits
+    std::vector<ToolHit> all;       ///< every tool's hits of the particle, in tool order
     std::vector<ToolContact> fresh;
     std::vector<char> used;
 };
@@ -243,85 +250,105 @@ inline void toolVisitRange(const ForceScratch& s, int a, int b, int& lo, int& hi
 }
 inline int visitedParticle(const ForceScratch& s, int k) { return s.candidates.particles()[size_t(k)]; }
 
+/// Geometry and kernel of one tool contact of particle i, into c (whose history is the contact's).
+template <class Model>
+[[gnu::always_inline]] inline void toolContactKernel(const World& w, int i, const Tool& tool, const TriangleHit& h,
+                                                     ToolContact& c) {
+    const double ri = w.radius[i];
+    c.active = true;
+    c.normal = h.normal;
+    ContactGeometry g;
+    g.normal = h.normal;
+    g.overlap = h.overlap;
+    g.rEff = ri;
+    g.mEff = w.effMass[i];
+    g.leverI = ri - 0.5 * h.overlap;
+    g.leverJ = 0;
+    // The tool's side of the contact is its surface point (a rigid tool does not deform); the sphere's
+    // material point is at its lever arm r − δ/2 (physics.md §1).
+    c.point = h.point;
+    g.vRel = w.v[i] - g.leverI * w.omega[i].cross(g.normal) - tool.pose.surfaceVelocity(c.point);
+    g.omegaRel = w.omega[i] - tool.pose.omega;
+    const ContactForce f = Model::compute(w.pair(w.material[i], tool.material), g, w.dt, c.history);
+    c.force = f.force;
+    c.torque = f.torqueI;
+    c.couple = f.coupleJ;
+}
+
 /// The tool contacts of particle i this step: geometry, history hand-over and kernel, stored in
 /// w.toolContacts[i] with the force and torque on the particle. It does not add them to w.force:
 /// applyToolForces does, after every pair term, so that the sum keeps its canonical order.
 template <class Model>
 void toolContactsOf(World& w, const ForceScratch& s, int i, ToolScratch& sc) {
     const int nt = int(w.tools.size());
-    const double dt = w.dt;
     std::vector<TriangleHit>& hits = sc.hits;
-    std::vector<ToolContact>& fresh = sc.fresh;
-    std::vector<char>& used = sc.used;
-    {
-        std::vector<ToolContact>& old = w.toolContacts[i];
-        fresh.clear();
-        used.assign(old.size(), 0);
-        const Vec3 xi = w.x[i];
-        const double ri = w.radius[i];
-        for (int t = 0; t < nt; ++t) {
-            const Tool& tool = w.tools[t];
+    std::vector<ToolHit>& all = sc.all;
+    all.clear();
+    const Vec3 xi = w.x[i];
+    const double ri = w.radius[i];
+    for (int t = 0; t < nt; ++t) {
+        const Tool& tool = w.tools[t];
+        if (tool.collider) {
+            const Aabb& b = s.toolBoxes[t];
+            const Vec3 r = Vec3::Constant(ri);
+            if (!(((xi - r).array() <= b.hi.array()).all() && ((xi + r).array() >= b.lo.array()).all())) continue;
+            if (tool.hasEnvelope && !tool.nearEnvelope(xi, ri)) continue;
+            const Vec3 cl = tool.pose.rotation.transpose() * (xi - tool.pose.origin);
             hits.clear();
-            if (tool.collider) {
-                const Aabb& b = s.toolBoxes[t];
-                const Vec3 r = Vec3::Constant(ri);
-                if (!(((xi - r).array() <= b.hi.array()).all() && ((xi + r).array() >= b.lo.array()).all()))
-                    continue;
-                if (tool.hasEnvelope && !tool.nearEnvelope(xi, ri)) continue;
-                const Vec3 cl = tool.pose.rotation.transpose() * (xi - tool.pose.origin);
-                tool.collider->query(cl, ri, hits);
-                for (TriangleHit& h : hits) {
-                    h.point = tool.pose.rotation * h.point + tool.pose.origin;
-                    h.normal = tool.pose.rotation * h.normal;
-                }
-            } else {
-                const Vec3& nw = s.planeNormals[t];
-                const double dist = (xi - tool.pose.origin).dot(nw);
-                if (dist < ri && dist > -ri) {
-                    TriangleHit h;
-                    h.point = xi - dist * nw;
-                    h.normal = nw;
-                    h.overlap = ri - dist;
-                    h.triangle = -1;
-                    h.feature = TriFeature::Face;
-                    hits.push_back(h);
-                }
+            tool.collider->query(cl, ri, hits);
+            for (TriangleHit& h : hits) {
+                h.point = tool.pose.rotation * h.point + tool.pose.origin;
+                h.normal = tool.pose.rotation * h.normal;
+                all.push_back({h, t});
             }
-            for (const TriangleHit& h : hits) {
-                // Built in place: a ToolContact is 200 bytes; no copy into the list.
-                ToolContact& c = fresh.emplace_back();
-                c.tool = t;
-                c.triangle = h.triangle;
-                c.feature = uint8_t(h.feature);
-                c.active = true;
-                c.normal = h.normal;
-                if (const ContactHistory* prev =
-                        findToolHistory(old, used, t, c.triangle, c.feature, h.normal))
-                    c.history = *prev;
-                ContactGeometry g;
-                g.normal = h.normal;
-                g.overlap = h.overlap;
-                g.rEff = ri;
-                g.mEff = w.effMass[i];
-                g.leverI = ri - 0.5 * h.overlap;
-                g.leverJ = 0;
-                // The tool's side of the contact is its surface point (a rigid tool does not deform);
-                // the sphere's material point is at its lever arm r − δ/2 (physics.md §1).
-                c.point = h.point;
-                g.vRel = w.v[i] - g.leverI * w.omega[i].cross(g.normal) - tool.pose.surfaceVelocity(c.point);
-                g.omegaRel = w.omega[i] - tool.pose.omega;
-                const ContactForce f = Model::compute(w.pair(w.material[i], tool.material), g, dt, c.history);
-                c.force = f.force;
-                c.torque = f.torqueI;
-                c.couple = f.coupleJ;
+        } else {
+            const Vec3& nw = s.planeNormals[t];
+            const double dist = (xi - tool.pose.origin).dot(nw);
+            if (dist < ri && dist > -ri) {
+                ToolHit& th = all.emplace_back();
+                th.tool = t;
+                th.hit.point = xi - dist * nw;
+                th.hit.normal = nw;
+                th.hit.overlap = ri - dist;
+                th.hit.triangle = -1;
+                th.hit.feature = TriFeature::Face;
             }
         }
-        // Copied, not swapped: each particle keeps its own buffer (no allocation once warm), so the
-        // buffers stay where the first sweep allocated them, in particle order. Swapping handed every
-        // particle its predecessor's buffer, scattering them over the heap: loading a particle's old
-        // contacts was then a cache miss, 40 % of the tool loop (perf, 40k bed, 2026-12-18).
-        old.assign(fresh.begin(), fresh.end());
     }
+    std::vector<ToolContact>& old = w.toolContacts[i];
+    // The usual case, a particle resting on the same walls or faces as last step: each hit is the old
+    // contact at the same place in the list (same tool, triangle and feature), which is the one the
+    // hand-over below would pick for it. Its history is updated where it lies: no list is rebuilt and
+    // nothing is copied (the same bits; the tool loop was 8 % of the 40k bed's step, a third of it
+    // in building, handing over and copying 200-byte contacts).
+    bool same = all.size() == old.size();
+    for (size_t a = 0; same && a < all.size(); ++a)
+        same = old[a].tool == all[a].tool && old[a].triangle == all[a].hit.triangle &&
+               old[a].feature == uint8_t(all[a].hit.feature);
+    if (same) {
+        for (size_t a = 0; a < all.size(); ++a)
+            toolContactKernel<Model>(w, i, w.tools[size_t(all[a].tool)], all[a].hit, old[a]);
+        return;
+    }
+    std::vector<ToolContact>& fresh = sc.fresh;
+    std::vector<char>& used = sc.used;
+    fresh.clear();
+    used.assign(old.size(), 0);
+    for (const ToolHit& th : all) {
+        // Built in place: a ToolContact is 200 bytes; no copy into the list.
+        ToolContact& c = fresh.emplace_back();
+        c.tool = th.tool;
+        c.triangle = th.hit.triangle;
+        c.feature = uint8_t(th.hit.feature);
+        if (const ContactHistory* prev = findToolHistory(old, used, th.tool, c.triangle, c.feature, th.hit.normal))
+            c.history = *prev;
+        toolContactKernel<Model>(w, i, w.tools[size_t(th.tool)], th.hit, c);
+    }
+    // Copied, not swapped: each particle keeps its own buffer (no allocation once warm), so the
+    // buffers stay where the first sweep allocated them, in particle order. Swapping handed every
+    // particle its predecessor's buffer, scattering them over the heap: loading a particle's old
+    // contacts was then a cache miss, 40 % of the tool loop (perf, 40k bed, 2026-12-18).
+    old.assign(fresh.begin(), fresh.end());
 }
 
 /// toolContactsOf for the visited entries [lo, hi), with the old contacts of the entry two ahead

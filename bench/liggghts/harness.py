@@ -126,7 +126,7 @@ def side_by_side(scene, rep, out, zc):
     processes at this moment (another tenant's load on a core shows here). Their summed rate over the
     one-thread median is the ceiling for two threads over one. Run k is pinned to core k."""
     steps = SCENES[scene][5]
-    procs, dirs = [], []
+    procs = []
     for k in (0, 1):
         d = os.path.join(out, "runs", "%s_side_by_side_%d_%d" % (scene, rep, k))
         shutil.rmtree(d, ignore_errors=True)
@@ -165,6 +165,8 @@ def ours(scene, threads, rep, out, zc):
            "particles": s["particles"], "steps": s["steps_this_run"], "loop_s": s["step_loop_wall_time_s"],
            "psps": s["particle_steps_per_second"], "wall_s": wall, "rss_kib": read_rss_kib(os.path.join(d, "rss_kib")),
            "summary_peak_memory_mib": s["peak_memory_mib"], "neighbor_list_builds": s["neighbor_list_builds"]}
+    if rep == "warmup":  # not recorded: no analysis
+        return rec
     rec["state"] = analyze(os.path.join(d, "particles_final.csv"))
     if kind == "cutters":
         rec["loads"] = our_loads(os.path.join(d, "tool_loads.csv"))
@@ -231,6 +233,8 @@ def liggghts(scene, ranks, rep, out, zc, n0):
            "wall_s": wall, "rss_kib": rss, "log_memory_per_proc_mb": float(mem[-1]) if mem else None}
     nb = re.findall(r"Neighbor list builds = (\d+)", text)
     rec["neighbor_list_builds"] = int(nb[-1]) if nb else None
+    if rep == "warmup":
+        return rec
     rec["state"] = analyze(v["dump"])
     if kind == "cutters":
         rec["loads"] = liggghts_loads(v["loadsfile"])

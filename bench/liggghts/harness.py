@@ -95,20 +95,21 @@ def bed_box(hx, hy, kind):
     return [-hx - 1e-3, hx + 1e-3, -hy - 1e-3, hy + 1e-3, -1e-3, 0.08 if kind == "cutters" else 0.04]
 
 
-def pin(threads, rep):
-    """One-thread runs go to one core, the same for both codes of a repeat (taskset), alternating cores
+def pinned_core(threads, rep):
+    """The core a run is pinned to, or None. One-thread runs go to one core, the same for both codes of a repeat (taskset), alternating cores
     0 and 1 over the repeats: the two vCPUs of this VM do not run at the same speed (2026-12-21, the
     40k bed pinned, alternated: 7.9-8.1 M particle-steps/s on core 0, 8.5-9.0 M on core 1), and an
     unpinned run lands on either, so a pair could compare one code on the fast core with the other on
     the slow one. Two threads/ranks use both cores, each code as it places them by default (OpenMP
     threads unbound; Open MPI binds its two ranks to one core each)."""
     if threads != 1 or (os.cpu_count() or 1) < 2:
-        return []
-    return ["taskset", "-c", str(core_of(rep))]
+        return None
+    return rep % 2 if isinstance(rep, int) else 0  # the warm-up on core 0
 
 
-def core_of(rep):
-    return rep % 2 if isinstance(rep, int) else 0
+def pin(threads, rep):
+    c = pinned_core(threads, rep)
+    return [] if c is None else ["taskset", "-c", str(c)]
 
 
 def ours_cmd(scene, threads, d, zc, rep=0):
@@ -160,7 +161,7 @@ def ours(scene, threads, rep, out, zc):
     s = json.load(open(os.path.join(d, "summary.json")))
     if s["steps_this_run"] != steps:
         sys.exit("[bench] %s: our run made %d steps, expected %d (dt or duration mismatch)" % (d, s["steps_this_run"], steps))
-    rec = {"code": "ours", "scene": scene, "threads": threads, "rep": rep, "core": core_of(rep) if pin(threads, rep) else None,
+    rec = {"code": "ours", "scene": scene, "threads": threads, "rep": rep, "core": pinned_core(threads, rep),
            "dir": os.path.relpath(d, ROOT),
            "particles": s["particles"], "steps": s["steps_this_run"], "loop_s": s["step_loop_wall_time_s"],
            "psps": s["particle_steps_per_second"], "wall_s": wall, "rss_kib": read_rss_kib(os.path.join(d, "rss_kib")),
@@ -227,7 +228,7 @@ def liggghts(scene, ranks, rep, out, zc, n0):
         sys.exit("[bench] %s: LIGGGHTS ran %d steps on %d procs, expected %d on %d" % (lg, msteps, procs, steps, ranks))
     rss = sum(read_rss_kib(os.path.join(d, "rss_kib.%d" % r)) for r in range(ranks))
     mem = re.findall(r"Memory usage per processor = ([0-9.]+) Mbytes", text)
-    rec = {"code": "liggghts", "scene": scene, "threads": ranks, "rep": rep, "core": core_of(rep) if pin(ranks, rep) else None,
+    rec = {"code": "liggghts", "scene": scene, "threads": ranks, "rep": rep, "core": pinned_core(ranks, rep),
            "dir": os.path.relpath(d, ROOT),
            "particles": n0, "particles_at_end": natoms, "steps": msteps, "loop_s": loop, "psps": msteps * n0 / loop,
            "wall_s": wall, "rss_kib": rss, "log_memory_per_proc_mb": float(mem[-1]) if mem else None}

@@ -16,7 +16,7 @@ endif()
 
 find_package(PkgConfig REQUIRED)
 # Debian ships float and double Bullet side by side; mixing double headers with float libraries links
-# silently and returns garbage (../shared/reference/stack.md). bullet-float64 brings -DBT_USE_DOUBLE_PRECISION.
+# silently and returns garbage (docs/physics.md, "The software stack"). bullet-float64 brings -DBT_USE_DOUBLE_PRECISION.
 pkg_check_modules(BULLET REQUIRED IMPORTED_TARGET bullet-float64)
 pkg_check_modules(OSMESA REQUIRED IMPORTED_TARGET osmesa)
 pkg_check_modules(PNG REQUIRED IMPORTED_TARGET libpng)
@@ -38,8 +38,8 @@ endif()
 
 add_compile_options(-Wall -Wextra)
 
-# The force loops (contact_models/registry.cpp instantiates sandbox/force_loop.h) without errno for
-# square roots (GCC otherwise tests every argument and keeps a call to the library's sqrt on a cold
+# The force loops (sandbox/engine/contact_model_registry.cpp instantiates sandbox/engine/force_loop.h)
+# without errno for square roots (GCC otherwise tests every argument and keeps a call to the library's sqrt on a cold
 # path) and, when the build machine has them, with AVX2 and FMA (x86-64-v3): the 40k bed on one thread,
 # alternated runs, 5.11 -> 5.24 M particle-steps/s (docs/performance.md). The binary then needs such a
 # machine; it is built where it runs (README). Fused multiply-adds change round-off, not the equations,
@@ -56,43 +56,72 @@ if(RASP_X86_64_V3)
     list(APPEND RASP_FORCE_LOOP_FLAGS -march=x86-64-v3)
   endif()
 endif()
-set_source_files_properties(${CMAKE_SOURCE_DIR}/contact_models/registry.cpp PROPERTIES COMPILE_OPTIONS "${RASP_FORCE_LOOP_FLAGS}")
 
-file(GLOB CONTACT_MODEL_SOURCES CONFIGURE_DEPENDS ${CMAKE_SOURCE_DIR}/contact_models/*.cpp)
-file(GLOB SANDBOX_SOURCES CONFIGURE_DEPENDS ${CMAKE_SOURCE_DIR}/sandbox/*.cpp)
-list(REMOVE_ITEM SANDBOX_SOURCES ${CMAKE_SOURCE_DIR}/sandbox/main.cpp)
-file(GLOB RENDER_SOURCES CONFIGURE_DEPENDS ${CMAKE_SOURCE_DIR}/render/*.cpp)
+# One static library per folder, each with its own source list; a library links only the layers below
+# it (docs/architecture.md draws them), so a lower layer cannot call into a higher one. Only
+# render/frames links OSMesa, only render/image links libpng, only sandbox/sweep links MPI. Their
+# build folders are build/layers/*, so that build/sandbox can be the program.
+add_subdirectory(sandbox/core layers/sandbox_core)
+add_subdirectory(sandbox/stats layers/sandbox_stats)
+add_subdirectory(contact_models layers/contact_models)
+add_subdirectory(sandbox/geometry layers/sandbox_geometry)
+add_subdirectory(render/image layers/render_image)
+add_subdirectory(render/camera layers/render_camera)
+add_subdirectory(sandbox/scene layers/sandbox_scene)
+add_subdirectory(sandbox/engine layers/sandbox_engine)
+add_subdirectory(sandbox/output layers/sandbox_output)
+add_subdirectory(render/frames layers/render_frames)
+add_subdirectory(sandbox/run layers/sandbox_run)
+add_subdirectory(sandbox/diagnose layers/sandbox_diagnose)
+add_subdirectory(sandbox/sweep layers/sandbox_sweep)
+add_subdirectory(sandbox/compare layers/sandbox_compare)
+add_subdirectory(sandbox/track layers/sandbox_track)
+add_subdirectory(sandbox/cli layers/sandbox_cli)
 
-add_library(rasp_core STATIC ${SANDBOX_SOURCES} ${CONTACT_MODEL_SOURCES} ${RENDER_SOURCES})
-target_include_directories(rasp_core PUBLIC ${CMAKE_SOURCE_DIR})
-target_compile_definitions(rasp_core PUBLIC RASP_GIT_VERSION="${RASP_GIT_VERSION}"
-  RASP_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
-target_link_libraries(rasp_core PUBLIC Eigen3::Eigen yaml-cpp assimp::assimp PkgConfig::BULLET OpenMP::OpenMP_CXX
-  PkgConfig::OSMESA PkgConfig::PNG MPI::MPI_CXX)
-
-add_executable(sandbox sandbox/main.cpp)
-target_link_libraries(sandbox PRIVATE rasp_core)
-# The README calls build/sandbox
-set_target_properties(sandbox PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR})
 # Synthetic measured drop tests from an independent truth (tools/drop_truth.h), for docs/diagnose.md.
 add_executable(make_measurement tools/make_measurement.cpp)
 target_include_directories(make_measurement PRIVATE ${CMAKE_SOURCE_DIR})
 
 enable_testing()
 include(doctest)
-file(GLOB TEST_SOURCES CONFIGURE_DEPENDS ${CMAKE_SOURCE_DIR}/tests/*.cpp)
-add_executable(rasp_tests ${TEST_SOURCES})
-target_link_libraries(rasp_tests PRIVATE rasp_core doctest::doctest)
+add_executable(rasp_tests
+  tests/test_calibration.cpp
+  tests/test_chung_ooi.cpp
+  tests/test_chung_ooi_scenes.cpp
+  tests/test_compare.cpp
+  tests/test_cutter_generator.cpp
+  tests/test_diagnose.cpp
+  tests/test_dual_rasp.cpp
+  tests/test_flow_diagnosis.cpp
+  tests/test_flow_metrics.cpp
+  tests/test_frames.cpp
+  tests/test_incline_diagnosis.cpp
+  tests/test_io.cpp
+  tests/test_main.cpp
+  tests/test_measurement.cpp
+  tests/test_mesh.cpp
+  tests/test_mesh_impact.cpp
+  tests/test_neighbor_list.cpp
+  tests/test_render.cpp
+  tests/test_render_command.cpp
+  tests/test_rolling_energy.cpp
+  tests/test_run_outputs.cpp
+  tests/test_scene_errors.cpp
+  tests/test_sensitivity.cpp
+  tests/test_statistics.cpp
+  tests/test_sweep.cpp
+  tests/test_tool_candidates.cpp
+  tests/test_tool_motion.cpp
+  tests/test_tracker.cpp
+)
+target_link_libraries(rasp_tests PRIVATE rasp_cli_commands doctest::doctest)
 # The sweep tests run cases through the sandbox binary.
 add_dependencies(rasp_tests sandbox)
 target_compile_definitions(rasp_tests PRIVATE RASP_SANDBOX_EXE="$<TARGET_FILE:sandbox>")
 doctest_discover_tests(rasp_tests WORKING_DIRECTORY ${CMAKE_SOURCE_DIR} ADD_LABELS 1)
 
-file(GLOB BENCH_SOURCES CONFIGURE_DEPENDS ${CMAKE_SOURCE_DIR}/bench/*.cpp)
-if(BENCH_SOURCES)
-  add_executable(rasp_bench ${BENCH_SOURCES})
-  target_link_libraries(rasp_bench PRIVATE rasp_core)
-endif()
+add_executable(rasp_bench bench/neighbor_bench.cpp bench/render_bench.cpp)
+target_link_libraries(rasp_bench PRIVATE rasp_run)
 
 # The plotting scripts (matplotlib) on synthetic metrics: every PNG is written and valid.
 add_test(NAME plot_scripts_write_every_png COMMAND ${CMAKE_SOURCE_DIR}/tools/test_plots.sh

@@ -16,8 +16,8 @@
 #include <string>
 #include <vector>
 
-#include "sandbox/neighbor_list.h"
-#include "sandbox/world_build.h"
+#include "sandbox/engine/neighbor_list.h"
+#include "sandbox/engine/world_build.h"
 
 int neighborBench(int argc, char** argv) {
     using namespace rasp;

@@ -16,12 +16,12 @@
 #include <random>
 #include <string>
 
-#include "render/camera.h"
-#include "render/color_map.h"
-#include "render/image.h"
-#include "render/offscreen_renderer.h"
-#include "render/overlay.h"
-#include "sandbox/part_library.h"
+#include "render/camera/camera.h"
+#include "render/image/color_map.h"
+#include "render/image/image.h"
+#include "render/frames/offscreen_renderer.h"
+#include "render/image/overlay.h"
+#include "sandbox/geometry/part_library.h"
 
 namespace {
 

@@ -2,7 +2,7 @@
 // The data a contact kernel sees and returns. Kernels are stateless functions: geometry and the
 // per-contact history in, forces out. The host (sandbox/) owns the history storage and decides which
 // pairs touch; kernels never see Bullet, particles arrays or I/O.
-#include "sandbox/types.h"
+#include "sandbox/core/types.h"
 
 namespace rasp {
 

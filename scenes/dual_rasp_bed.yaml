@@ -1,7 +1,7 @@
 # The regolith bed of the Dual-Rasp scenes: monodisperse 1 mm zirconia spheres (the study's validation
 # material, section 5.2) in an 80 x 18 mm Al 6061-T6 tray, settled under 1 g. The Dual-Rasp scenes load
 # its final particles (`particles: - file: {scene: dual_rasp_bed.yaml}`); `sandbox run` makes it once and
-# caches it (sandbox/bed_cache.h), so every design is cut from the same bit-identical bed.
+# caches it (sandbox/run/bed_cache.h), so every design is cut from the same bit-identical bed.
 #
 # Size: the tray covers the footprint of two 44 mm cutters 48 mm apart at up to 10 mm depth (chords
 # [-42, -6] and [6, 42] mm) and their 12 mm width with 3 mm on each side. Random loose fill (solid fraction

@@ -5,7 +5,7 @@
 
 #include <string>
 
-#include "sandbox/json_writer.h"
+#include "sandbox/core/json_writer.h"
 
 namespace rasp::test {
 

@@ -17,8 +17,8 @@
 #include <string>
 #include <vector>
 
-#include "sandbox/scene.h"
-#include "sandbox/simulation.h"
+#include "sandbox/scene/scene.h"
+#include "sandbox/engine/simulation.h"
 
 namespace rasp::phys {
 
@@ -78,7 +78,7 @@ struct PlaneSpec {
     Vec3 position = Vec3::Zero();
 };
 
-/// One scene, written out as YAML in the documented scene format (sandbox/scene_parse.cpp).
+/// One scene, written out as YAML in the documented scene format (sandbox/scene/scene_parse.cpp).
 struct SceneSpec {
     std::string name = "physics_test";
     std::string model = "hertz_mindlin";

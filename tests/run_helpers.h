@@ -8,7 +8,7 @@
 #include <string>
 #include <vector>
 
-#include "sandbox/run_command.h"
+#include "sandbox/run/run_command.h"
 
 namespace rasp::test {
 

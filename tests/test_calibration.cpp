@@ -6,8 +6,8 @@
 #include <cstdlib>
 #include <string>
 
-#include "sandbox/json_writer.h"
-#include "sandbox/run_command.h"
+#include "sandbox/core/json_writer.h"
+#include "sandbox/run/run_command.h"
 #include "tests/run_helpers.h"
 
 namespace {

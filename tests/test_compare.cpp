@@ -1,4 +1,4 @@
-// `sandbox compare` (sandbox/compare_command.cpp) on results folders: a run's output folder and footage
+// `sandbox compare` (sandbox/compare/compare_command.cpp) on results folders: a run's output folder and footage
 // metrics in the same schema (as `sandbox track` writes them: no masses, no fates, an unobservable
 // angle) are compared on what both observed. The expected deltas are computed here from the CSV rows
 // themselves (mean of the footage speeds minus mean of the run's), independently of the statistics code.
@@ -12,10 +12,10 @@
 #include <string>
 #include <vector>
 
-#include "sandbox/atomic_file.h"
-#include "sandbox/compare_command.h"
-#include "sandbox/errors.h"
-#include "sandbox/json_writer.h"
+#include "sandbox/core/atomic_file.h"
+#include "sandbox/compare/compare_command.h"
+#include "sandbox/core/errors.h"
+#include "sandbox/core/json_writer.h"
 #include "tests/run_helpers.h"
 #include "tests/study_materials.h"
 

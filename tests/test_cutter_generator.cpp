@@ -1,4 +1,4 @@
-// Parametric rasp cutter, collection cup and guide (sandbox/cutter_generator.h, sandbox/part_generator.h).
+// Parametric rasp cutter, collection cup and guide (sandbox/geometry/cutter_generator.h, sandbox/geometry/part_generator.h).
 // The checks look at the meshes with their own tools (winding numbers, connected components, Euler
 // characteristic, face normals at identified features), not at the generator's loops, and compare them
 // with closed-form geometry. Every tolerance says where it comes from.
@@ -18,12 +18,12 @@
 #include <utility>
 #include <vector>
 
-#include "sandbox/cutter_generator.h"
-#include "sandbox/errors.h"
-#include "sandbox/mesh_import.h"
-#include "sandbox/part_generator.h"
-#include "sandbox/tri_mesh.h"
-#include "sandbox/yaml_reader.h"
+#include "sandbox/geometry/cutter_generator.h"
+#include "sandbox/core/errors.h"
+#include "sandbox/geometry/mesh_import.h"
+#include "sandbox/geometry/part_generator.h"
+#include "sandbox/geometry/tri_mesh.h"
+#include "sandbox/core/yaml_reader.h"
 
 using namespace rasp;
 

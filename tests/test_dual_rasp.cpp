@@ -4,7 +4,7 @@
 // is lost or duplicated (the world never deletes spheres, so this checks that none tunnelled through the
 // floor or blew up), and a rerun is bit-identical (determinism).
 //
-// The bed is made once and cached in build/test_out/cache (sandbox/bed_cache.h; 2–3 min the first time;
+// The bed is made once and cached in build/test_out/cache (sandbox/run/bed_cache.h; 2–3 min the first time;
 // the second test waits for it on the cache lock). The
 // preview takes about a minute; the determinism rerun shortens it to 6 ms. Skipped with
 // RASP_TEST_QUICK (the sanitizer build is ~20x slower).
@@ -18,8 +18,8 @@
 #include <string>
 #include <vector>
 
-#include "sandbox/json_writer.h"
-#include "sandbox/run_command.h"
+#include "sandbox/core/json_writer.h"
+#include "sandbox/run/run_command.h"
 #include "tests/run_helpers.h"
 
 namespace {

@@ -9,13 +9,13 @@
 #include <fstream>
 #include <random>
 
-#include "sandbox/diagnose_command.h"
-#include "sandbox/errors.h"
-#include "sandbox/flight_simulator.h"
-#include "sandbox/flow_diagnosis.h"
-#include "sandbox/measurement.h"
-#include "sandbox/scene.h"
-#include "sandbox/track_command.h"
+#include "sandbox/diagnose/diagnose_command.h"
+#include "sandbox/core/errors.h"
+#include "sandbox/diagnose/flight_simulator.h"
+#include "sandbox/diagnose/flow_diagnosis.h"
+#include "sandbox/diagnose/measurement.h"
+#include "sandbox/scene/scene.h"
+#include "sandbox/track/track_command.h"
 #include "tests/run_helpers.h"
 #include "tests/temp_dir.h"
 #include "tools/flight_truth.h"

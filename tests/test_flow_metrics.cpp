@@ -1,4 +1,4 @@
-// The flow-metrics observer (sandbox/flow_metrics.cpp) on hand-made particles whose motion is known in
+// The flow-metrics observer (sandbox/output/flow_metrics.cpp) on hand-made particles whose motion is known in
 // closed form: free flight under gravity, far apart so that nothing touches. Velocity Verlet integrates
 // constant acceleration exactly (positions and velocities are polynomials of degree ≤ 2 in t), so the
 // references below are the projectile-motion formulas and the only error is the detection instant.
@@ -11,9 +11,9 @@
 #include <string>
 #include <vector>
 
-#include "sandbox/atomic_file.h"
-#include "sandbox/json_writer.h"
-#include "sandbox/run_command.h"
+#include "sandbox/core/atomic_file.h"
+#include "sandbox/core/json_writer.h"
+#include "sandbox/run/run_command.h"
 #include "tests/run_helpers.h"
 #include "tests/study_materials.h"
 

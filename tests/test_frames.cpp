@@ -1,4 +1,4 @@
-// Camera frames written during a run (render/frame_recorder.cpp): the files exist at the camera's frame
+// Camera frames written during a run (render/frames/frame_recorder.cpp): the files exist at the camera's frame
 // rate, are not blank, are byte-identical on a rerun, the MP4 has that many frames at the playback rate
 // (ffprobe, an independent reader), and bad camera input in a scene is a located error.
 #include <doctest/doctest.h>
@@ -7,9 +7,9 @@
 #include <filesystem>
 #include <string>
 
-#include "sandbox/atomic_file.h"
-#include "sandbox/errors.h"
-#include "sandbox/scene.h"
+#include "sandbox/core/atomic_file.h"
+#include "sandbox/core/errors.h"
+#include "sandbox/scene/scene.h"
 #include "tests/run_helpers.h"
 #include "tests/study_materials.h"
 

@@ -10,12 +10,12 @@
 #include <random>
 #include <sstream>
 
-#include "sandbox/diagnose_command.h"
-#include "sandbox/errors.h"
-#include "sandbox/incline_simulator.h"
-#include "sandbox/measurement.h"
-#include "sandbox/scene.h"
-#include "sandbox/simulation.h"
+#include "sandbox/diagnose/diagnose_command.h"
+#include "sandbox/core/errors.h"
+#include "sandbox/diagnose/incline_simulator.h"
+#include "sandbox/diagnose/measurement.h"
+#include "sandbox/scene/scene.h"
+#include "sandbox/engine/simulation.h"
 #include "tests/diagnosis_checks.h"
 #include "tests/run_helpers.h"
 #include "tests/temp_dir.h"

@@ -12,9 +12,9 @@
 #include <sstream>
 
 #include "tests/temp_dir.h"
-#include "sandbox/atomic_file.h"
-#include "sandbox/json_writer.h"
-#include "sandbox/vtk_writer.h"
+#include "sandbox/core/atomic_file.h"
+#include "sandbox/core/json_writer.h"
+#include "sandbox/output/vtk_writer.h"
 
 using namespace rasp;
 namespace fs = std::filesystem;

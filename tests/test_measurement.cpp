@@ -1,12 +1,12 @@
-// Measurement files and their CSV data (sandbox/measurement.h): every malformed input is an error that
+// Measurement files and their CSV data (sandbox/diagnose/measurement.h): every malformed input is an error that
 // names the file and the line/row, never a silent misfit.
 #include <doctest/doctest.h>
 
 #include <fstream>
 #include <string>
 
-#include "sandbox/errors.h"
-#include "sandbox/measurement.h"
+#include "sandbox/core/errors.h"
+#include "sandbox/diagnose/measurement.h"
 #include "tests/temp_dir.h"
 
 namespace {

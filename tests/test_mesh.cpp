@@ -14,12 +14,12 @@
 
 #include <unistd.h>
 
-#include "sandbox/bullet_settings.h"
-#include "sandbox/errors.h"
-#include "sandbox/mesh_collider.h"
-#include "sandbox/mesh_import.h"
-#include "sandbox/sphere_triangle.h"
-#include "sandbox/tri_mesh.h"
+#include "sandbox/geometry/bullet_settings.h"
+#include "sandbox/core/errors.h"
+#include "sandbox/geometry/mesh_collider.h"
+#include "sandbox/geometry/mesh_import.h"
+#include "sandbox/geometry/sphere_triangle.h"
+#include "sandbox/geometry/tri_mesh.h"
 
 using namespace rasp;
 

@@ -8,9 +8,9 @@
 #include <cmath>
 #include <string>
 
-#include "sandbox/atomic_file.h"
-#include "sandbox/scene.h"
-#include "sandbox/simulation.h"
+#include "sandbox/core/atomic_file.h"
+#include "sandbox/scene/scene.h"
+#include "sandbox/engine/simulation.h"
 #include "tests/study_materials.h"
 
 namespace {

@@ -1,6 +1,6 @@
 // The neighbour list against the definition it implements, checked by brute force over all pairs:
 // row i lists, in ascending order, every j > i with |x_i − x_j| < r_i + r_j + skin that is not in the
-// same clump, and nothing else (sandbox/neighbor_list.h). Both of its search paths are exercised: the
+// same clump, and nothing else (sandbox/engine/neighbor_list.h). Both of its search paths are exercised: the
 // dense grid (a compact cloud) and the hashed cells (the same cloud with one particle 1 km away, whose
 // bounding box would need ~10^18 cells).
 #include <doctest/doctest.h>
@@ -9,9 +9,9 @@
 #include <vector>
 
 #include "contact_models/hertz_mindlin_epsd2.h"
-#include "sandbox/force_loop.h"
-#include "sandbox/neighbor_list.h"
-#include "sandbox/world.h"
+#include "sandbox/engine/force_loop.h"
+#include "sandbox/engine/neighbor_list.h"
+#include "sandbox/engine/world.h"
 
 namespace {
 

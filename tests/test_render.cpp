@@ -16,16 +16,16 @@
 #include <vector>
 
 #include "tests/temp_dir.h"
-#include "render/bitmap_font.h"
-#include "render/camera.h"
-#include "render/camera_parse.h"
-#include "render/color_map.h"
-#include "render/image.h"
-#include "render/offscreen_renderer.h"
-#include "render/overlay.h"
-#include "sandbox/errors.h"
-#include "sandbox/tri_mesh.h"
-#include "sandbox/yaml_reader.h"
+#include "render/image/bitmap_font.h"
+#include "render/camera/camera.h"
+#include "render/camera/camera_parse.h"
+#include "render/image/color_map.h"
+#include "render/image/image.h"
+#include "render/frames/offscreen_renderer.h"
+#include "render/image/overlay.h"
+#include "sandbox/core/errors.h"
+#include "sandbox/geometry/tri_mesh.h"
+#include "sandbox/core/yaml_reader.h"
 
 using namespace rasp;
 namespace fs = std::filesystem;
@@ -47,7 +47,7 @@ CameraDef fovCamera(const Vec3& position, const Vec3& lookAt, const Vec3& up, do
     return d;
 }
 
-/// The pinhole model of render/camera.h written out from its definition, without PinholeCamera: camera
+/// The pinhole model of render/camera/camera.h written out from its definition, without PinholeCamera: camera
 /// z along look_at − position, x = z × up (right), y = z × x (down); f = (H/2)/tan(vfov/2) or
 /// focal·H/sensor height; pixel centres at integers, principal point ((W−1)/2, (H−1)/2).
 struct ReferencePinhole {

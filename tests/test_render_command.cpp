@@ -1,4 +1,4 @@
-// `sandbox render RUN_DIR` (render/render_command.cpp): frames rendered again after a run from the states
+// `sandbox render RUN_DIR` (render/frames/render_command.cpp): frames rendered again after a run from the states
 // it saved. With the run's cameras the frames are the run's, byte for byte; with a moved camera a sphere
 // appears where the pinhole model of the NEW camera puts the sphere's analytic position (an independent
 // check: the position is x0 + v·t of a sphere in free flight, the pixel decoded by ffmpeg from the PNG);
@@ -11,11 +11,11 @@
 #include <string>
 #include <vector>
 
-#include "render/camera.h"
-#include "render/frame_state.h"
-#include "render/render_command.h"
-#include "sandbox/atomic_file.h"
-#include "sandbox/errors.h"
+#include "render/camera/camera.h"
+#include "render/frames/frame_state.h"
+#include "render/frames/render_command.h"
+#include "sandbox/core/atomic_file.h"
+#include "sandbox/core/errors.h"
 #include "tests/run_helpers.h"
 #include "tests/study_materials.h"
 

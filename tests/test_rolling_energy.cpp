@@ -16,7 +16,7 @@
 #include <string>
 #include <vector>
 
-#include "sandbox/types.h"
+#include "sandbox/core/types.h"
 #include "tests/physics_harness.h"
 
 using namespace rasp;
@@ -164,7 +164,7 @@ TEST_CASE("Energy: elastic frictionless gas of 1000 spheres in a box conserves k
 // threads' shares, range-crossing contacts added after a barrier in that order, no atomics). Scene: 2500 polydisperse spheres (R 0.8–1.2 mm, solid fraction ≈ 0.35, random
 // velocities ≤ 1 m/s and spins ≤ 170 rad/s) in a 30 × 30 mm box of 5 planes, gravity, friction and EPSD2
 // rolling resistance, 250 steps (150 with RASP_TEST_QUICK=1). The particle count is above kParallelMin
-// (2048, sandbox/types.h): smaller scenes run every loop on one thread, which would make the thread-count
+// (2048, sandbox/core/types.h): smaller scenes run every loop on one thread, which would make the thread-count
 // comparison vacuous. The run is kept short because on an oversubscribed machine every OpenMP barrier of
 // the 2-thread run can wait for a time slice (seen: 40 ms per step at load 5 on 2 cores; running the
 // tests with OMP_WAIT_POLICY=passive helps). Reference: the design claim itself; tolerance:

@@ -7,9 +7,9 @@
 #include <sstream>
 #include <string>
 
-#include "sandbox/atomic_file.h"
-#include "sandbox/json_writer.h"
-#include "sandbox/run_command.h"
+#include "sandbox/core/atomic_file.h"
+#include "sandbox/core/json_writer.h"
+#include "sandbox/run/run_command.h"
 #include "tests/run_helpers.h"
 #include "tests/study_materials.h"
 

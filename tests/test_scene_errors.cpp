@@ -10,10 +10,10 @@
 #include <string>
 #include <vector>
 
-#include "sandbox/errors.h"
-#include "sandbox/scene.h"
-#include "sandbox/tri_mesh.h"
-#include "sandbox/yaml_reader.h"
+#include "sandbox/core/errors.h"
+#include "sandbox/scene/scene.h"
+#include "sandbox/geometry/tri_mesh.h"
+#include "sandbox/core/yaml_reader.h"
 
 using namespace rasp;
 namespace fs = std::filesystem;

@@ -1,4 +1,4 @@
-// The sensitivity estimators (sandbox/sensitivity.cpp) on analytic test functions whose indices are known
+// The sensitivity estimators (sandbox/stats/sensitivity.cpp) on analytic test functions whose indices are known
 // in closed form; no DEM. References:
 //  - linear model f = c + Σ a_i x_i: OAT relative range |a_i| (max − min of x_i's levels and base) / f(base);
 //    Morris elementary effects equal a_i exactly (so μ = a_i, μ* = |a_i|, σ = 0); for independent uniform
@@ -13,7 +13,7 @@
 #include <numeric>
 #include <vector>
 
-#include "sandbox/sensitivity.h"
+#include "sandbox/stats/sensitivity.h"
 
 namespace {
 

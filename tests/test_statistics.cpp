@@ -1,4 +1,4 @@
-// Statistics of the flow metrics (sandbox/statistics.h) and the flow angles (sandbox/flow_angles.h).
+// Statistics of the flow metrics (sandbox/stats/statistics.h) and the flow angles (sandbox/output/flow_angles.h).
 // Expected values are worked out by hand in the comments (or quoted from a published source), never by
 // calling the formula under test. Every test name contains statistic, angle, percentile or bootstrap so
 // that  build/rasp_tests -tc='*statistic*,*angle*,*percentile*,*bootstrap*'  selects them all.
@@ -12,9 +12,9 @@
 #include <random>
 #include <vector>
 
-#include "sandbox/errors.h"
-#include "sandbox/flow_angles.h"
-#include "sandbox/statistics.h"
+#include "sandbox/core/errors.h"
+#include "sandbox/output/flow_angles.h"
+#include "sandbox/stats/statistics.h"
 
 using namespace rasp;
 

@@ -23,11 +23,11 @@
 #include <string>
 #include <vector>
 
-#include "sandbox/atomic_file.h"
-#include "sandbox/errors.h"
-#include "sandbox/json_writer.h"
-#include "sandbox/sweep_command.h"
-#include "sandbox/sweep_file.h"
+#include "sandbox/core/atomic_file.h"
+#include "sandbox/core/errors.h"
+#include "sandbox/core/json_writer.h"
+#include "sandbox/sweep/sweep_command.h"
+#include "sandbox/sweep/sweep_file.h"
 #include "tests/run_helpers.h"
 #include "tests/temp_dir.h"
 

@@ -1,5 +1,5 @@
 // The tool loop visits only the particles that can reach a tool before the neighbour list is next
-// rebuilt (sandbox/tool_candidates.h). These tests make the case where that shortcut would go wrong if
+// rebuilt (sandbox/engine/tool_candidates.h). These tests make the case where that shortcut would go wrong if
 // it forgot the tools' own motion: particles at rest (no gravity, no pair contact), so the neighbour
 // list is never rebuilt, and tools that travel many skins towards them.
 #include <doctest/doctest.h>
@@ -7,8 +7,8 @@
 #include <cmath>
 #include <string>
 
-#include "sandbox/scene.h"
-#include "sandbox/simulation.h"
+#include "sandbox/scene/scene.h"
+#include "sandbox/engine/simulation.h"
 #include "tests/study_materials.h"
 
 namespace {

@@ -3,9 +3,9 @@
 
 #include <cmath>
 
-#include "sandbox/scene.h"
-#include "sandbox/simulation.h"
-#include "sandbox/tool.h"
+#include "sandbox/scene/scene.h"
+#include "sandbox/engine/simulation.h"
+#include "sandbox/engine/tool.h"
 
 namespace {
 constexpr double kPi = 3.14159265358979323846;

@@ -13,12 +13,12 @@
 #include <set>
 #include <sstream>
 
-#include "sandbox/errors.h"
-#include "sandbox/json_writer.h"
-#include "sandbox/track_command.h"
-#include "sandbox/track_detect.h"
-#include "sandbox/track_frames.h"
-#include "sandbox/track_link.h"
+#include "sandbox/core/errors.h"
+#include "sandbox/core/json_writer.h"
+#include "sandbox/track/track_command.h"
+#include "sandbox/track/track_detect.h"
+#include "sandbox/track/track_frames.h"
+#include "sandbox/track/track_link.h"
 #include "tests/run_helpers.h"
 #include "tests/temp_dir.h"
 #include "tests/tracker_harness.h"
@@ -194,7 +194,7 @@ TEST_CASE("tracker sparse flow: 20 particles with motion blur and noise") {
     CHECK(rms(r.acc.errPx) <= 0.2);
     CHECK(rms(r.acc.errMm) <= 0.035);
     // Velocity from 5 points 0.2 ms apart: σ_v = σ_x / sqrt(Σ(t−t̄)²) ≈ 0.1 px · 0.167 mm / 0.63 ms
-    // ≈ 0.03 m/s ≈ 1 % of 3 m/s; the fit has no gravity bias (sandbox/track_metrics.h). Allow 2 % median, 5 % p95.
+    // ≈ 0.03 m/s ≈ 1 % of 3 m/s; the fit has no gravity bias (sandbox/track/track_metrics.h). Allow 2 % median, 5 % p95.
     CHECK(percentile(r.velErr, 50) <= 0.02);
     CHECK(percentile(r.velErr, 95) <= 0.05);
     // One track per particle, none mixing two particles (sparse: no crossings closer than 7 px matter).
@@ -212,7 +212,7 @@ TEST_CASE("tracker sparse flow: 20 particles with motion blur and noise") {
     CHECK(std::abs(et.p95 - er.p95) <= 1.0);
 
     // The simulation's counting rule on the tracks: the first crossing of the surface x = 0 in +x
-    // (sandbox/flow_metrics.h). Truth: particle i crosses at t_c = −x0/vx (vx is constant in flight),
+    // (sandbox/output/flow_metrics.h). Truth: particle i crosses at t_c = −x0/vx (vx is constant in flight),
     // where it is at x(t_c); a track counts it if the particle is in view in the frames on both sides.
     const WorldPlane surface{Vec3::Zero(), Vec3::UnitX()};
     const std::vector<WorldTrack> crossing = atSurfaceCrossing(r.world, surface, nullptr, 5);
@@ -372,7 +372,7 @@ TEST_CASE("tracker calibration: the renderer's file, a plain variant, distortion
     const CalibratedCamera cam = parseCameraCalibration(pin.calibrationYaml(), "side.yaml");
     CHECK(cam.width == 320);
     CHECK(cam.height == 240);
-    // Read back bit-identically (17 significant digits, render/camera.h).
+    // Read back bit-identically (17 significant digits, render/camera/camera.h).
     CHECK(cam.K == pin.cameraMatrix());
     CHECK(cam.R == pin.R);
     CHECK(cam.t == pin.t);

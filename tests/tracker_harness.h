@@ -2,21 +2,21 @@
 // Synthetic footage with known truth for the particle tracker's proof (tests/test_tracker.cpp):
 // spheres in ballistic flight (x(t) = x0 + v0 t + ½ g t², exact in vacuum) in front of a side-view
 // camera, rendered by our renderer with motion blur (sub-frames over the exposure) and sensor noise
-// (render/sensor_noise.h), and the comparison of what the tracker finds with the exact states.
+// (render/image/sensor_noise.h), and the comparison of what the tracker finds with the exact states.
 #include <algorithm>
 #include <cmath>
 #include <string>
 #include <tuple>
 #include <vector>
 
-#include "render/camera.h"
-#include "render/image.h"
-#include "render/offscreen_renderer.h"
-#include "render/sensor_noise.h"
-#include "sandbox/gray_frame.h"
-#include "sandbox/statistics.h"
-#include "sandbox/track_camera.h"
-#include "sandbox/track_metrics.h"
+#include "render/camera/camera.h"
+#include "render/image/image.h"
+#include "render/frames/offscreen_renderer.h"
+#include "render/image/sensor_noise.h"
+#include "sandbox/track/gray_frame.h"
+#include "sandbox/stats/statistics.h"
+#include "sandbox/track/track_camera.h"
+#include "sandbox/track/track_metrics.h"
 
 namespace rasp::test {
 

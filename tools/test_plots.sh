@@ -39,7 +39,7 @@ def wrap180(a):
     return (np.asarray(a) + 180.0) % 360.0 - 180.0   # [-180, 180)
 
 def stats(v, unit, bins, ranges, extra=None, rng=None, rv=None):
-    # like sandbox/flow_metrics.cpp: speed binned over [min, max], elevation over [-90, 90],
+    # like sandbox/output/flow_metrics.cpp: speed binned over [min, max], elevation over [-90, 90],
     # azimuth (unwrapped) over centre +- 180; azimuth ranges evaluated on the wrapped angles rv
     counts, edges = np.histogram(v, bins=bins, range=rng)
     rv = v if rv is None else rv

@@ -1,0 +1,20 @@
+# sandbox/core: Primitives every layer uses: vector types, errors, atomic files, YAML reading with key paths, JSON, thread shares.
+# Layer rules: docs/architecture.md. Sources listed by hand, no globs.
+add_library(rasp_core STATIC
+  atomic_file.cpp
+  json_writer.cpp
+  yaml_reader.cpp
+  atomic_file.h
+  binary_blob.h
+  errors.h
+  json_writer.h
+  parallel_loop.h
+  time_format.h
+  types.h
+  yaml_reader.h
+)
+target_link_libraries(rasp_core PUBLIC Eigen3::Eigen yaml-cpp OpenMP::OpenMP_CXX)
+# Every header is included from the repository root ("sandbox/core/types.h", "render/image/image.h").
+target_include_directories(rasp_core PUBLIC ${PROJECT_SOURCE_DIR})
+target_compile_definitions(rasp_core PUBLIC RASP_GIT_VERSION="${RASP_GIT_VERSION}"
+  RASP_SOURCE_DIR="${PROJECT_SOURCE_DIR}")

@@ -1,0 +1,207 @@
+#include "sandbox/diagnose/measurement.h"
+
+#include <algorithm>
+#include <cmath>
+#include <cstdlib>
+#include <filesystem>
+#include <fstream>
+#include <map>
+#include <sstream>
+
+#include "sandbox/core/errors.h"
+#include "sandbox/core/yaml_reader.h"
+
+namespace rasp {
+
+namespace fs = std::filesystem;
+
+const char* measurementKindName(Measurement::Kind k) {
+    switch (k) {
+        case Measurement::Kind::DropTest: return "drop_test";
+        case Measurement::Kind::Incline: return "incline";
+        case Measurement::Kind::FlowTracks: return "flow_tracks";
+    }
+    return "?";
+}
+
+namespace {
+
+std::string trim(const std::string& s) {
+    const auto a = s.find_first_not_of(" \t\r");
+    if (a == std::string::npos) return "";
+    const auto b = s.find_last_not_of(" \t\r");
+    return s.substr(a, b - a + 1);
+}
+
+std::vector<std::string> splitComma(const std::string& line) {
+    std::vector<std::string> out;
+    std::string cur;
+    std::istringstream in(line);
+    while (std::getline(in, cur, ',')) out.push_back(trim(cur));
+    if (!line.empty() && line.back() == ',') out.push_back("");
+    return out;
+}
+
+std::string join(const std::vector<std::string>& v) {
+    std::string s;
+    for (const auto& x : v) s += (s.empty() ? "" : ",") + x;
+    return s;
+}
+
+/// The column layouts each kind accepts (in this order of preference).
+std::vector<std::vector<std::string>> layouts(Measurement::Kind k) {
+    switch (k) {
+        case Measurement::Kind::DropTest: return {{"drop", "t", "x", "z"}, {"drop", "t", "z"}};
+        case Measurement::Kind::Incline:
+            return {{"trial", "angle_deg"}, {"trial", "angle_deg", "sled_mass_kg"}, {"trial", "t", "s"}};
+        case Measurement::Kind::FlowTracks: return {{"track", "t", "x", "y", "z"}, {"track", "t", "x", "z"}};
+    }
+    return {};
+}
+
+/// Largest plausible |position| [m] and time [s] per kind: data in mm or ms exceed these by ~1000×.
+struct UnitLimits { double position, time; };
+UnitLimits unitLimits(Measurement::Kind k) {
+    switch (k) {
+        case Measurement::Kind::DropTest: return {5.0, 10.0};     // a bench-top drop: < 5 m, < 10 s
+        case Measurement::Kind::Incline: return {1.0, 600.0};     // sliding on a lab plate: < 1 m
+        case Measurement::Kind::FlowTracks: return {20.0, 60.0};  // cuttings in flight
+    }
+    return {1e300, 1e300};
+}
+
+}  // namespace
+
+void parseMeasurementCsv(const std::string& text, const std::string& file, Measurement& m) {
+    std::istringstream in(text);
+    std::string line;
+    int lineNo = 0;
+    std::vector<std::string> header;
+    while (std::getline(in, line)) {
+        ++lineNo;
+        if (!trim(line).empty() && trim(line)[0] != '#') { header = splitComma(line); break; }
+    }
+    const auto allowed = layouts(m.kind);
+    std::string expected;
+    for (const auto& l : allowed) expected += (expected.empty() ? "" : " or ") + join(l);
+    if (header.empty()) throw InputError(file + ": empty file; expected a header line " + expected);
+    std::vector<std::string> cols;
+    for (const auto& l : allowed)
+        if (l == header) cols = l;
+    if (cols.empty())
+        throw InputError(file + ":" + std::to_string(lineNo) + ": expected the header " + expected + " for kind " +
+                         measurementKindName(m.kind) + ", found '" + join(header) + "'");
+    const bool angles = cols.size() > 1 && cols[1] == "angle_deg";
+    const bool masses = cols.back() == "sled_mass_kg";
+    m.hasX = std::find(cols.begin(), cols.end(), "x") != cols.end();
+    m.hasY = std::find(cols.begin(), cols.end(), "y") != cols.end();
+    const UnitLimits lim = unitLimits(m.kind);
+    std::map<std::string, size_t> seriesIndex;
+    int row = 0;
+    while (std::getline(in, line)) {
+        ++lineNo;
+        const std::string tl = trim(line);
+        if (tl.empty() || tl[0] == '#') continue;
+        ++row;
+        const std::string where = file + ":" + std::to_string(lineNo) + " (row " + std::to_string(row) + ")";
+        const auto f = splitComma(line);
+        if (f.size() != cols.size())
+            throw InputError(where + ": expected " + std::to_string(cols.size()) + " fields (" + join(cols) +
+                             "), found " + std::to_string(f.size()));
+        if (f[0].empty()) throw InputError(where + ": empty " + cols[0] + " id");
+        std::vector<double> v(cols.size(), 0.0);
+        for (size_t c = 1; c < cols.size(); ++c) {
+            const char* s = f[c].c_str();
+            char* end = nullptr;
+            v[c] = std::strtod(s, &end);
+            if (f[c].empty() || end == s || *end != '\0')
+                throw InputError(where + ", column " + cols[c] + ": expected a number, found '" + f[c] + "'");
+            if (!std::isfinite(v[c]))
+                throw InputError(where + ", column " + cols[c] + ": expected a finite number, found '" + f[c] + "'");
+        }
+        if (angles) {
+            if (!(v[1] > 0 && v[1] < 90))
+                throw InputError(where + ", column angle_deg: expected an angle in (0, 90) degrees, found " + f[1]);
+            if (masses) {
+                // A lab sled or sphere: grams written as kilograms would be ≥ 1000× too heavy.
+                if (!(v[2] > 0 && v[2] <= 10))
+                    throw InputError(where + ", column sled_mass_kg: expected a body mass in (0, 10] kg, found " + f[2] +
+                                     (v[2] > 10 ? " (grams? the file must be in SI units, kg)" : ""));
+                m.angleMass.push_back(v[2]);
+            }
+            m.angles.emplace_back(f[0], v[1]);
+            continue;
+        }
+        const double t = v[1];
+        if (t < 0 || t > lim.time)
+            throw InputError(where + ", column t: expected a time in [0, " + std::to_string(int(lim.time)) +
+                             "] s, found " + f[1] + (t > lim.time ? " (milliseconds? the file must be in SI units, s)" : ""));
+        for (size_t c = 2; c < cols.size(); ++c)
+            if (std::abs(v[c]) > lim.position)
+                throw InputError(where + ", column " + cols[c] + ": |" + cols[c] + "| = " + f[c] + " m exceeds " +
+                                 std::to_string(int(lim.position)) + " m for a " + measurementKindName(m.kind) +
+                                 " (millimetres? the file must be in SI units, m)");
+        auto [it, fresh] = seriesIndex.emplace(f[0], m.series.size());
+        if (fresh) {
+            m.series.emplace_back();
+            m.series.back().id = f[0];
+        }
+        MeasuredSeries& s = m.series[it->second];
+        if (!s.t.empty() && !(t > s.t.back()))
+            throw InputError(where + ", column t: time must increase within " + cols[0] + " '" + f[0] +
+                             "', found " + f[1] + " after " + std::to_string(s.t.back()) + " (line " +
+                             std::to_string(s.line.back()) + ")");
+        s.t.push_back(t);
+        size_t c = 2;
+        s.x.push_back(m.hasX ? v[c++] : 0.0);
+        s.y.push_back(m.hasY ? v[c++] : 0.0);
+        s.z.push_back(v[c]);
+        s.line.push_back(lineNo);
+    }
+    if (row == 0) throw InputError(file + ": no data rows after the header");
+    for (const auto& s : m.series)
+        if (s.t.size() < 3)
+            throw InputError(file + ": " + cols[0] + " '" + s.id + "' has " + std::to_string(s.t.size()) +
+                             " samples (line " + std::to_string(s.line.front()) + "); at least 3 are needed");
+}
+
+Measurement loadMeasurement(const std::string& path) {
+    YamlDocument doc = YamlDocument::fromFile(path);
+    const YamlNode root = doc.root();
+    root.expectMap({"kind", "scene", "data", "noise_m", "noise_deg"});
+    Measurement m;
+    m.file = path;
+    const std::string kind = root.requireEnum("kind", "kind of measurement", {"drop_test", "incline", "flow_tracks"});
+    m.kind = kind == "drop_test" ? Measurement::Kind::DropTest
+             : kind == "incline" ? Measurement::Kind::Incline
+                                 : Measurement::Kind::FlowTracks;
+    const fs::path dir = fs::path(path).parent_path();
+    // The scene: relative to the measurement file, else to the working directory (repository examples
+    // name scenes/…); if neither exists, the error lists both.
+    const YamlNode sceneNode = root.at("scene", "baseline scene file");
+    const std::string scene = sceneNode.asString();
+    const fs::path nearFile = dir / scene;
+    if (fs::exists(nearFile)) m.scenePath = nearFile.string();
+    else if (fs::exists(scene)) m.scenePath = scene;
+    else sceneNode.fail("cannot find scene '" + scene + "' (looked for " + nearFile.string() + " and ./" + scene + ")");
+    const YamlNode dataNode = root.at("data", "CSV file of the measured data, relative to this file");
+    m.dataPath = (dir / dataNode.asString()).string();
+    m.noise = root.optionalDouble("noise_m", Range::positive());
+    if (m.noise && *m.noise > 0.01)
+        root.at("noise_m", "").fail("expected a tracker uncertainty in metres (< 0.01 m), found " +
+                                    root.at("noise_m", "").describe() + " (millimetres?)");
+    m.noiseDeg = root.optionalDouble("noise_deg", Range::positive());
+    if (m.noiseDeg && m.kind != Measurement::Kind::Incline)
+        root.at("noise_deg", "").fail("noise_deg (angle uncertainty) applies to kind incline only, found kind " + kind);
+    if (m.noiseDeg && *m.noiseDeg > 5)
+        root.at("noise_deg", "").fail("expected an angle uncertainty in degrees (<= 5), found " +
+                                      root.at("noise_deg", "").describe());
+    std::ifstream f(m.dataPath, std::ios::binary);
+    if (!f) dataNode.fail("cannot read data file '" + m.dataPath + "'");
+    std::stringstream ss;
+    ss << f.rdbuf();
+    parseMeasurementCsv(ss.str(), m.dataPath, m);
+    return m;
+}
+
+}  // namespace rasp

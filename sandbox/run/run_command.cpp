@@ -1,0 +1,507 @@
+#include "sandbox/run/run_command.h"
+
+#include <omp.h>
+
+#include <algorithm>
+#include <atomic>
+#include <cstring>
+#include <chrono>
+#include <cmath>
+#include <csignal>
+#include <cstdio>
+#include <dirent.h>
+#include <fstream>
+#include <sstream>
+#include <sys/resource.h>
+#include <unistd.h>
+
+#include "render/frames/frame_recorder.h"
+#include "sandbox/core/atomic_file.h"
+#include "sandbox/run/bed_cache.h"
+#include "sandbox/core/time_format.h"
+#include "sandbox/core/errors.h"
+#include "sandbox/output/experiments.h"
+#include "sandbox/output/flow_metrics.h"
+#include "sandbox/output/plot_script.h"
+#include "sandbox/core/json_writer.h"
+#include "sandbox/geometry/mesh_collider.h"
+#include "sandbox/engine/simulation.h"
+#include "sandbox/engine/timestep_check.h"
+#include "sandbox/output/vtk_writer.h"
+
+namespace rasp {
+
+namespace {
+/// The bed cache's runner (bed_cache.h): a bed scene is run like any other.
+int runBedScene(const std::string& scenePath, const std::string& outDir, bool resume, bool quiet) {
+    RunOptions o;
+    o.scenePath = scenePath;
+    o.outDir = outDir;
+    o.resume = resume;
+    o.quiet = quiet;
+    return runScene(o);
+}
+
+std::atomic<int> gStopSignal{0};
+void onSignal(int sig) { gStopSignal = sig; }
+
+std::string stepName(long long step) {
+    char b[32];
+    std::snprintf(b, sizeof b, "%09lld", step);
+    return b;
+}
+
+/// Steps between outputs for an interval in seconds (0 → never, only at the end).
+long long everySteps(double interval, double dt) {
+    return interval > 0 ? std::max(1LL, std::llround(interval / dt)) : 0;
+}
+
+/// Names of the files in dir that start with prefix and end with suffix (our own outputs), sorted.
+std::vector<std::string> listOwnFiles(const std::string& dir, const std::string& prefix, const std::string& suffix) {
+    std::vector<std::string> names;
+    if (DIR* d = opendir(dir.c_str())) {
+        while (dirent* e = readdir(d)) {
+            const std::string n = e->d_name;
+            if (n.size() > prefix.size() + suffix.size() && n.rfind(prefix, 0) == 0 &&
+                n.compare(n.size() - suffix.size(), suffix.size(), suffix) == 0)
+                names.push_back(n);
+        }
+        closedir(d);
+    }
+    std::sort(names.begin(), names.end());
+    return names;
+}
+
+/// Removes those files (an earlier run's outputs).
+void removeOwnFiles(const std::string& dir, const std::string& prefix, const std::string& suffix) {
+    for (const auto& n : listOwnFiles(dir, prefix, suffix)) std::remove((dir + "/" + n).c_str());
+}
+
+/// The newest restart file in dir ("" if none). Step numbers are zero-padded, so name order is step order.
+std::string latestRestart(const std::string& dir) {
+    const auto all = listOwnFiles(dir, "restart_", ".bin");
+    return all.empty() ? "" : dir + "/" + all.back();
+}
+
+long peakRssMiB() {
+    rusage u{};
+    getrusage(RUSAGE_SELF, &u);
+    return u.ru_maxrss / 1024;
+}
+
+/// Everything the run writes besides the simulation state.
+class Outputs {
+public:
+    Outputs(const Simulation& sim, const RunOptions& opt) : sim_(sim), out_(opt.outDir) {
+        const World& w = sim.world();
+        vtkEvery_ = everySteps(sim.scene().output.vtkInterval, w.dt);
+        loadEvery_ = sim.scene().output.loadInterval > 0 ? everySteps(sim.scene().output.loadInterval, w.dt) : vtkEvery_;
+        restartEvery_ = everySteps(sim.scene().output.restartInterval, w.dt);
+        ensureDirectory(out_);
+        ensureDirectory(out_ + "/vtk");
+        ensureDirectory(out_ + "/restart");
+        sum_.assign(w.tools.size(), {Vec3::Zero(), Vec3::Zero()});
+        particlesPvd_ = std::make_unique<PvdCollection>(out_ + "/particles.pvd");
+        for (const Tool& t : w.tools) toolPvd_.emplace_back(out_ + "/tool_" + t.def.name + ".pvd");
+    }
+
+    /// On --resume the series are cut back to what the run had written when the restart was saved:
+    /// entries after its time, and entries at its time unless that is a regular output step (a run that
+    /// ended there wrote a final output that the continued run does not have).
+    void start(bool resume, double t, long long step) {
+        const std::string header = "time,tool,fx,fy,fz,tx,ty,tz,samples";
+        if (resume) {
+            const double tVtk = (vtkEvery_ && step % vtkEvery_ == 0) ? t : std::nextafter(t, -1.0);
+            *particlesPvd_ = PvdCollection::load(out_ + "/particles.pvd");
+            particlesPvd_->dropAfter(tVtk);
+            for (auto& p : toolPvd_) { p = PvdCollection::load(p.path()); p.dropAfter(tVtk); }
+            truncateLoads(t, loadEvery_ && step % loadEvery_ == 0);
+            lastVtkStep_ = step;
+        }
+        loads_.open(out_ + "/tool_loads.csv", header, !resume);
+    }
+
+    /// After every step: accumulate the tool loads; write the outputs that are due.
+    void afterStep() {
+        const World& w = sim_.world();
+        for (size_t t = 0; t < w.tools.size(); ++t) {
+            sum_[t].first += w.tools[t].force;
+            sum_[t].second += w.tools[t].torque;
+        }
+        ++samples_;
+        if (loadEvery_ && w.step % loadEvery_ == 0) writeLoads();
+        if (vtkEvery_ && w.step % vtkEvery_ == 0) writeVtk();
+    }
+    /// The state at t = 0.
+    void initialOutput() { writeVtk(); }
+    /// At the end of a run: the last (partial) load interval and the final state.
+    void finalOutput() {
+        writeLoads();
+        writeVtk();
+    }
+
+    bool restartDue(long long step) const { return restartEvery_ && step % restartEvery_ == 0; }
+
+    std::string saveState() const {
+        std::string b(reinterpret_cast<const char*>(&samples_), sizeof samples_);
+        for (const auto& s : sum_) b.append(reinterpret_cast<const char*>(&s), sizeof s);
+        return b;
+    }
+    void loadState(const std::string& b) {
+        if (b.size() != sizeof samples_ + sum_.size() * sizeof(sum_[0]))
+            throw InputError("restart file: output state does not match the scene's tools");
+        std::memcpy(&samples_, b.data(), sizeof samples_);
+        if (!sum_.empty())  // memcpy to a null pointer is undefined even for 0 bytes (no tools)
+            std::memcpy(static_cast<void*>(sum_.data()), b.data() + sizeof samples_, sum_.size() * sizeof(sum_[0]));
+    }
+
+    void writeFinalCsv() const {
+        const World& w = sim_.world();
+        std::string s = "id,x,y,z,vx,vy,vz,wx,wy,wz,radius\n";
+        s.reserve(w.size() * 200);
+        char line[512];
+        for (size_t i = 0; i < w.size(); ++i) {
+            std::snprintf(line, sizeof line, "%zu,%.17g,%.17g,%.17g,%.17g,%.17g,%.17g,%.17g,%.17g,%.17g,%.17g\n", i,
+                          w.x[i].x(), w.x[i].y(), w.x[i].z(), w.v[i].x(), w.v[i].y(), w.v[i].z(), w.omega[i].x(),
+                          w.omega[i].y(), w.omega[i].z(), w.radius[i]);
+            s += line;
+        }
+        writeFileAtomic(out_ + "/particles_final.csv", s);
+    }
+
+private:
+    void writeLoads() {
+        const World& w = sim_.world();
+        if (samples_ == 0) return;
+        char line[512];
+        for (size_t t = 0; t < w.tools.size(); ++t) {
+            // Mean over the steps since the last row: what a load cell with that bandwidth reads.
+            const Vec3 f = sum_[t].first / double(samples_), m = sum_[t].second / double(samples_);
+            std::snprintf(line, sizeof line, "%.9g,%s,%.9g,%.9g,%.9g,%.9g,%.9g,%.9g,%lld", w.time,
+                          w.tools[t].def.name.c_str(), f.x(), f.y(), f.z(), m.x(), m.y(), m.z(), samples_);
+            loads_.appendLine(line);
+            sum_[t] = {Vec3::Zero(), Vec3::Zero()};
+        }
+        samples_ = 0;
+    }
+
+    void writeVtk() {
+        const World& w = sim_.world();
+        if (w.step == lastVtkStep_) return;
+        lastVtkStep_ = w.step;
+        const std::string tag = stepName(w.step);
+        ParticleSnapshot p;
+        p.position = w.x;
+        p.velocity = w.v;
+        p.angularVelocity = w.omega;
+        p.radius = w.radius;
+        p.id.resize(w.size());
+        for (size_t i = 0; i < w.size(); ++i) p.id[i] = int64_t(i);
+        std::vector<double> mat(w.material.begin(), w.material.end()), clump(w.clump.begin(), w.clump.end());
+        p.extraScalars = {{"material", mat}, {"clump", clump}};
+        p.time = w.time;
+        const std::string pf = "vtk/particles_" + tag + ".vtp";
+        writeParticlesVtp(out_ + "/" + pf, p);
+        particlesPvd_->add(w.time, pf);
+        particlesPvd_->write();
+        for (size_t t = 0; t < w.tools.size(); ++t) {
+            const Tool& tool = w.tools[t];
+            MeshSnapshot m;
+            if (tool.collider) {
+                for (const Vec3& v : tool.collider->mesh().vertices) m.vertices.push_back(tool.pose.rotation * v + tool.pose.origin);
+                m.triangles = tool.collider->mesh().triangles;
+            } else {
+                // An infinite plane is drawn as a square patch around the particles.
+                const double half = planePatchHalfSize();
+                const Vec3 a = tool.pose.rotation * (tool.planeNormalLocal.unitOrthogonal());
+                const Vec3 n = tool.pose.rotation * tool.planeNormalLocal;
+                const Vec3 b = n.cross(a);
+                for (int c = 0; c < 4; ++c)
+                    m.vertices.push_back(tool.pose.origin + half * (((c & 1) ? 1.0 : -1.0) * a + ((c & 2) ? 1.0 : -1.0) * b));
+                m.triangles = {{0, 1, 3}, {0, 3, 2}};
+            }
+            m.velocity = rigidSurfaceVelocity(m.vertices, tool.pose.velocity, tool.pose.omega, tool.pose.axisPoint);
+            m.time = w.time;
+            const std::string tf = "vtk/tool_" + tool.def.name + "_" + tag + ".vtp";
+            writeMeshVtp(out_ + "/" + tf, m);
+            toolPvd_[t].add(w.time, tf);
+            toolPvd_[t].write();
+        }
+    }
+
+    double planePatchHalfSize() const {
+        const World& w = sim_.world();
+        Aabb b;
+        for (const Vec3& x : w.x) b.extend(x);
+        return b.valid() ? std::max(0.6 * (b.hi - b.lo).maxCoeff(), 10 * w.maxRadius()) : 0.05;
+    }
+
+    void truncateLoads(double t, bool keepRowsAtT) {
+        const std::string path = out_ + "/tool_loads.csv";
+        std::ifstream in(path);
+        if (!in) return;
+        std::string line, kept;
+        bool first = true;
+        while (std::getline(in, line)) {
+            if (first) { kept += line + "\n"; first = false; continue; }
+            if (line.empty()) continue;
+            // Rows are written with %.9g: compare at that precision.
+            const double tr = std::strtod(line.c_str(), nullptr);
+            const double tol = 1e-8 * std::max(std::abs(t), 1e-300);
+            if (tr < t - tol || (keepRowsAtT && tr <= t + tol)) kept += line + "\n";
+        }
+        writeFileAtomic(path, kept);
+    }
+
+    const Simulation& sim_;
+    std::string out_;
+    long long vtkEvery_ = 0, loadEvery_ = 0, restartEvery_ = 0;
+    long long samples_ = 0;
+    long long lastVtkStep_ = -1;
+    std::vector<std::pair<Vec3, Vec3>> sum_;
+    std::unique_ptr<PvdCollection> particlesPvd_;
+    std::vector<PvdCollection> toolPvd_;
+    LineAppender loads_;
+};
+
+std::string joinBlob(const std::vector<std::string>& parts) {
+    std::string b;
+    for (const auto& p : parts) {
+        const uint64_t n = p.size();
+        b.append(reinterpret_cast<const char*>(&n), sizeof n);
+        b += p;
+    }
+    return b;
+}
+std::vector<std::string> splitBlob(const std::string& b) {
+    std::vector<std::string> out;
+    size_t pos = 0;
+    while (pos + 8 <= b.size()) {
+        uint64_t n = 0;
+        std::memcpy(&n, b.data() + pos, 8);
+        pos += 8;
+        if (pos + n > b.size()) throw InputError("restart file: observer state is corrupt");
+        out.push_back(b.substr(pos, n));
+        pos += n;
+    }
+    return out;
+}
+
+/// PNG plots of OUT/metrics.json (tools/plot_metrics.py). A missing plotting stack is a warning, not a
+/// failure: the numbers are in metrics.json either way.
+void plotMetrics(const std::string& outDir, bool quiet) {
+    const std::string failed = runPlotScript("plot_metrics.py", {outDir}, quiet);
+    if (!failed.empty())
+        std::fprintf(stderr, "[run] warning: plotting failed; metrics.json and metrics.csv are complete. "
+                             "Install python3-matplotlib (tools/setup_deps.sh) and run: %s\n",
+                     failed.c_str());
+}
+}  // namespace
+
+int runScene(const RunOptions& opt) {
+    const auto wall0 = std::chrono::steady_clock::now();
+    Scene scene = loadScene(opt.scenePath, opt.overrides);
+    prepareBeds(scene, runBedScene, opt.quiet);
+    Simulation sim(scene);
+    World& w = sim.world();
+    Outputs out(sim, opt);
+    std::unique_ptr<Experiment> exp = makeExperiment(sim);
+    std::unique_ptr<FlowMetrics> metrics;
+    if (scene.metrics.enabled) metrics = std::make_unique<FlowMetrics>(w, scene.metrics);
+    std::unique_ptr<FrameRecorder> frames;
+    if (!scene.cameras.empty()) frames = std::make_unique<FrameRecorder>(scene.cameras, w, opt.outDir, scene.output.frameStates);
+    const std::string restartDir = opt.outDir + "/restart";
+
+    std::string resumeCmd = "build/sandbox run " + opt.scenePath + " -o " + opt.outDir;
+    for (const auto& o : opt.overrides) resumeCmd += " --set " + o;
+    resumeCmd += " --resume";
+
+    double settleTime = 0;
+    long long resumedFrom = -1;
+    if (opt.resume) {
+        const std::string r = latestRestart(restartDir);
+        if (r.empty())
+            throw InputError("--resume: no restart file in '" + restartDir + "' (run without --resume to start)");
+        const auto parts = splitBlob(sim.loadRestart(r));
+        if (parts.size() != 5)
+            throw InputError("restart file '" + r + "': its observer state has " + std::to_string(parts.size()) +
+                             " parts, this version writes 5 (written by another version of rasp-dem?); "
+                             "run again without --resume");
+        out.loadState(parts[0]);
+        if (exp) exp->loadState(parts[1]);
+        if (metrics) metrics->loadState(parts[3]);
+        if (frames) frames->loadState(parts[4]);
+        std::memcpy(&settleTime, parts[2].data(), std::min(parts[2].size(), sizeof settleTime));
+        resumedFrom = w.step;
+        out.start(true, w.time, w.step);
+        if (!opt.quiet) std::fprintf(stderr, "[run] resumed from %s (step %lld, t = %.6g s)\n", r.c_str(), w.step, w.time);
+    } else {
+        if (scene.settle.enabled) {
+            if (!opt.quiet) std::fprintf(stderr, "[run] settling %zu particles...\n", w.size());
+            auto last = std::chrono::steady_clock::now();
+            const double threshold = scene.settle.kineticEnergyPerParticle;
+            settleTime = sim.settle([&](double t, double ke) {
+                const auto now = std::chrono::steady_clock::now();
+                if (opt.quiet || std::chrono::duration<double>(now - last).count() < scene.output.progressInterval) return;
+                last = now;
+                std::fprintf(stderr, "[run] settling: t = %.4e s  kinetic energy per particle %.3e J (target %.3e J)\n",
+                             t, ke, threshold);
+            });
+            if (!opt.quiet) std::fprintf(stderr, "[run] settled after %.4g s of simulated time\n", settleTime);
+        } else {
+            sim.prepare();
+        }
+        // A fresh run replaces an earlier run's series and restarts in OUT (a stale restart with a later
+        // step would otherwise be picked by a later --resume).
+        removeOwnFiles(restartDir, "restart_", ".bin");
+        removeOwnFiles(opt.outDir + "/vtk", "", ".vtp");
+        out.start(false, 0.0, 0);
+        out.initialOutput();
+        if (metrics) metrics->start(w);
+        if (frames) frames->start(w);
+    }
+
+    auto saveRestart = [&]() {
+        const std::string name = restartDir + "/restart_" + stepName(w.step) + ".bin";
+        const std::string settleBlob(reinterpret_cast<const char*>(&settleTime), sizeof settleTime);
+        sim.saveRestart(name, joinBlob({out.saveState(), exp ? exp->saveState() : std::string(), settleBlob,
+                                        metrics ? metrics->saveState() : std::string(),
+                                        frames ? frames->saveState() : std::string()}));
+        // Keep the newest two restart files.
+        const std::vector<std::string> all = listOwnFiles(restartDir, "restart_", ".bin");
+        for (size_t k = 0; k + 2 < all.size(); ++k) std::remove((restartDir + "/" + all[k]).c_str());
+    };
+
+    std::signal(SIGINT, onSignal);
+    std::signal(SIGTERM, onSignal);
+    const long long total = sim.stepsTotal();
+    const long long firstStep = w.step;
+    const auto loop0 = std::chrono::steady_clock::now();
+    auto lastProgress = loop0;
+    int exitCode = 0;
+    std::string status = "complete";
+    while (w.step < total) {
+        sim.step();
+        if (exp) exp->afterStep(sim);
+        if (metrics) metrics->afterStep(w);
+        if (frames) frames->afterStep(w);
+        const bool expDone = exp && exp->endsRunWhenFinished() && exp->finished();
+        out.afterStep();
+        if (expDone) {
+            status = "complete (experiment finished)";
+            break;
+        }
+        if (out.restartDue(w.step) && w.step < total) saveRestart();
+        const auto now = std::chrono::steady_clock::now();
+        const double sinceProgress = std::chrono::duration<double>(now - lastProgress).count();
+        if (sinceProgress >= scene.output.progressInterval || gStopSignal) {
+            lastProgress = now;
+            // A blown-up state would only waste the rest of the run: stop with a clear message.
+            for (size_t i = 0; i < w.size(); ++i)
+                if (!w.x[i].allFinite() || !w.v[i].allFinite()) {
+                    std::ostringstream m;
+                    m << "simulation became unstable at step " << w.step << " (t = " << w.time << " s): particle " << i
+                      << " has a non-finite state; reduce time.dt or check overlaps in the initial state";
+                    throw std::runtime_error(m.str());
+                }
+            if (!opt.quiet) {
+                const double el = std::chrono::duration<double>(now - loop0).count();
+                const double done = double(w.step - firstStep);
+                const double rate = done * double(w.size()) / std::max(el, 1e-9);
+                const double eta = el / std::max(done, 1.0) * double(total - w.step);
+                const std::string cut = metrics ? "  cuttings " + std::to_string(metrics->cuttings().size()) : "";
+                std::fprintf(stderr, "[run] step %lld/%lld (%5.1f%%)  t = %.4e s  %.3e particle-steps/s%s  ETA %s\n",
+                             w.step, total, 100.0 * double(w.step) / double(total), w.time, rate, cut.c_str(),
+                             hms(eta).c_str());
+            }
+        }
+        if (gStopSignal) {
+            saveRestart();
+            std::fprintf(stderr, "[run] interrupted at step %lld (t = %.6g s); outputs so far are complete.\n"
+                                 "[run] resume with: %s\n", w.step, w.time, resumeCmd.c_str());
+            exitCode = 130;
+            status = "interrupted";
+            break;
+        }
+    }
+    const double loopWall = std::chrono::duration<double>(std::chrono::steady_clock::now() - loop0).count();
+    const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - wall0).count();
+    if (exitCode == 0) {
+        // Restart first: it holds the observers' state as a continued run needs it, before the final
+        // output below resets the load accumulators.
+        saveRestart();
+        out.finalOutput();
+        out.writeFinalCsv();
+        if (metrics) {
+            metrics->write(w, scene.name, opt.outDir);
+            if (scene.output.plots) plotMetrics(opt.outDir, opt.quiet);
+        }
+        if (frames) frames->encodeVideos(opt.quiet);
+    }
+
+    const TimeStepLimits lim = computeTimeStepLimits(scene, w);
+    Json j = Json::object();
+    j["scene"] = scene.file;
+    j["name"] = scene.name;
+    j["status"] = status;
+    j["git_version"] = RASP_GIT_VERSION;
+    j["contact_model"] = scene.contactModel;
+    j["particles"] = int64_t(w.size());
+    j["clumps"] = int64_t(w.clumps.size());
+    j["tools"] = int64_t(w.tools.size());
+    j["dt"] = w.dt;
+    j["steps"] = int64_t(w.step);
+    j["steps_this_run"] = int64_t(w.step - firstStep);
+    j["simulated_time"] = w.time;
+    j["settle_time"] = settleTime;
+    if (resumedFrom >= 0) j["resumed_from_step"] = int64_t(resumedFrom);
+    j["threads"] = int64_t(omp_get_max_threads());
+    j["wall_time_s"] = wall;
+    j["step_loop_wall_time_s"] = loopWall;
+    j["particle_steps_per_second"] = double(w.step - firstStep) * double(w.size()) / std::max(loopWall, 1e-9);
+    j["peak_memory_mib"] = int64_t(peakRssMiB());
+    j["neighbor_list_builds"] = int64_t(sim.neighbors().builds);
+    if (frames) {
+        j["frames"]["written"] = int64_t(frames->framesWritten());
+        j["frames"]["render_wall_time_s"] = frames->renderSeconds();
+        j["frames"]["share_of_step_loop"] = frames->renderSeconds() / std::max(loopWall, 1e-9);
+    }
+    j["kinetic_energy"] = sim.kineticEnergy();
+    j["timestep"]["rayleigh_time"] = lim.rayleigh;
+    j["timestep"]["hertz_contact_time"] = lim.hertz < 1e300 ? Json(lim.hertz) : Json(nullptr);
+    j["timestep"]["impact_speed"] = lim.impactSpeed;
+    j["timestep"]["safe_dt"] = lim.safeDt;
+    if (exp) {
+        Json e = Json::object();
+        e["kind"] = exp->kind();
+        for (const auto& [k, v] : exp->results()) e[k] = v;
+        j["experiment"] = e;
+    }
+    writeFileAtomic(opt.outDir + "/summary.json", j.dump(2) + "\n");
+    if (!opt.quiet && exitCode == 0)
+        std::fprintf(stderr, "[run] done: %lld steps, %zu particles, %.2f s wall, %.3e particle-steps/s -> %s\n",
+                     w.step - firstStep, w.size(), wall, j["particle_steps_per_second"].asDouble(), opt.outDir.c_str());
+    return exitCode;
+}
+
+int checkScene(const std::string& scenePath, const std::vector<std::string>& overrides) {
+    Scene scene = loadScene(scenePath, overrides);
+    if (!prepareBeds(scene, BedRunner{}, true)) {
+        std::printf("%s: valid (the bed scene it loads is not cached yet: `sandbox run` makes it first, so the\n"
+                    "  world and its time-step limits are checked then)\n", scene.file.c_str());
+        return 0;
+    }
+    Simulation sim(scene);
+    const World& w = sim.world();
+    const TimeStepLimits lim = computeTimeStepLimits(scene, w);
+    std::printf("%s: valid\n", scene.file.c_str());
+    std::printf("  particles %zu, clumps %zu, tools %zu, materials %d, contact model %s\n", w.size(), w.clumps.size(),
+                w.tools.size(), w.nMaterials, scene.contactModel.c_str());
+    std::printf("  dt %.4g s; Rayleigh time %.4g s (%s); Hertz contact time %.4g s at %.3g m/s (%s)\n", w.dt,
+                lim.rayleigh, lim.rayleighWhat.c_str(), lim.hertz < 1e300 ? lim.hertz : 0.0, lim.impactSpeed,
+                lim.hertzWhat.c_str());
+    std::printf("  safe dt <= %.4g s; %lld steps for %.4g s\n", lim.safeDt, sim.stepsTotal(), scene.time.duration);
+    return 0;
+}
+
+}  // namespace rasp

@@ -1,0 +1,11 @@
+# sandbox/stats: Statistics, model selection (fits, BIC) and sensitivity indices.
+# Layer rules: docs/architecture.md. Sources listed by hand, no globs.
+add_library(rasp_stats STATIC
+  model_selection.cpp
+  sensitivity.cpp
+  statistics.cpp
+  model_selection.h
+  sensitivity.h
+  statistics.h
+)
+target_link_libraries(rasp_stats PUBLIC rasp_core)

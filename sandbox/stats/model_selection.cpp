@@ -1,0 +1,260 @@
+#include "sandbox/stats/model_selection.h"
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+#include <numeric>
+
+#include "sandbox/core/errors.h"
+#include "sandbox/stats/statistics.h"
+
+namespace rasp {
+
+double chi2Quantile(double dof, double p) {
+    double z = 0;
+    if (p == 0.95) z = 1.6449;
+    else if (p == 0.99) z = 2.3263;
+    else if (p == 0.999) z = 3.0902;
+    else throw InputError("chi2Quantile: p must be 0.95, 0.99 or 0.999");
+    const double a = 2.0 / (9.0 * std::max(dof, 1.0));
+    const double c = 1.0 - a + z * std::sqrt(a);
+    return std::max(dof, 1.0) * c * c * c;
+}
+
+Minimum minimize1D(const std::function<double(double)>& f, double lo, double hi, int grid, double tol) {
+    Minimum m;
+    grid = std::max(grid, 3);
+    std::vector<double> xs(grid), fs(grid);
+    int best = 0;
+    for (int i = 0; i < grid; ++i) {
+        xs[i] = lo + (hi - lo) * i / (grid - 1);
+        fs[i] = f(xs[i]);
+        ++m.evaluations;
+        if (fs[i] < fs[best]) best = i;
+    }
+    double a = xs[std::max(0, best - 1)], b = xs[std::min(grid - 1, best + 1)];
+    // Golden section (Kiefer 1953) in [a, b].
+    const double invPhi = (std::sqrt(5.0) - 1) / 2;
+    double c = b - invPhi * (b - a), d = a + invPhi * (b - a);
+    double fc = f(c), fd = f(d);
+    m.evaluations += 2;
+    double bx = xs[best], bf = fs[best];
+    while (b - a > tol) {
+        if (fc < fd) { b = d; d = c; fd = fc; c = b - invPhi * (b - a); fc = f(c); }
+        else { a = c; c = d; fc = fd; d = a + invPhi * (b - a); fd = f(d); }
+        ++m.evaluations;
+    }
+    if (fc < bf) { bx = c; bf = fc; }
+    if (fd < bf) { bx = d; bf = fd; }
+    m.u = {bx};
+    m.f = bf;
+    return m;
+}
+
+Minimum minimizeBox(const std::function<double(const std::vector<double>&)>& f, const std::vector<double>& lo,
+                    const std::vector<double>& hi, int grid, double ftol, int maxEval) {
+    const size_t nd = lo.size();
+    Minimum m;
+    grid = std::max(grid, 2);
+    auto clampBox = [&](std::vector<double> u) {
+        for (size_t i = 0; i < nd; ++i) u[i] = std::clamp(u[i], lo[i], hi[i]);
+        return u;
+    };
+    auto eval = [&](const std::vector<double>& u) { ++m.evaluations; return f(u); };
+    // Grid (nd ≤ 3 in practice).
+    size_t total = 1;
+    for (size_t i = 0; i < nd; ++i) total *= size_t(grid);
+    std::vector<double> bestU(nd);
+    double bestF = std::numeric_limits<double>::infinity();
+    for (size_t idx = 0; idx < total; ++idx) {
+        std::vector<double> u(nd);
+        size_t r = idx;
+        for (size_t i = 0; i < nd; ++i) {
+            u[i] = lo[i] + (hi[i] - lo[i]) * double(r % grid) / (grid - 1);
+            r /= grid;
+        }
+        const double v = eval(u);
+        if (v < bestF) { bestF = v; bestU = u; }
+    }
+    // Nelder–Mead with the standard coefficients (reflection 1, expansion 2, contraction ½, shrink ½).
+    std::vector<std::vector<double>> s{bestU};
+    std::vector<double> fs{bestF};
+    for (size_t i = 0; i < nd; ++i) {
+        std::vector<double> u = bestU;
+        const double step = (hi[i] - lo[i]) / (grid - 1) * 0.5;
+        u[i] = (u[i] + step <= hi[i]) ? u[i] + step : u[i] - step;
+        s.push_back(u);
+        fs.push_back(eval(u));
+    }
+    while (m.evaluations < maxEval) {
+        std::vector<size_t> ord(nd + 1);
+        std::iota(ord.begin(), ord.end(), 0);
+        std::stable_sort(ord.begin(), ord.end(), [&](size_t a, size_t b) { return fs[a] < fs[b]; });
+        std::vector<std::vector<double>> s2;
+        std::vector<double> f2;
+        for (size_t i : ord) { s2.push_back(s[i]); f2.push_back(fs[i]); }
+        s = s2;
+        fs = f2;
+        if (fs[nd] - fs[0] < ftol) break;
+        std::vector<double> cen(nd, 0.0);
+        for (size_t j = 0; j < nd; ++j)
+            for (size_t i = 0; i < nd; ++i) cen[i] += s[j][i] / double(nd);
+        auto along = [&](double c) {
+            std::vector<double> u(nd);
+            for (size_t i = 0; i < nd; ++i) u[i] = cen[i] + c * (s[nd][i] - cen[i]);
+            return clampBox(u);
+        };
+        const auto xr = along(-1.0);
+        const double fr = eval(xr);
+        if (fr < fs[0]) {
+            const auto xe = along(-2.0);
+            const double fe = eval(xe);
+            if (fe < fr) { s[nd] = xe; fs[nd] = fe; } else { s[nd] = xr; fs[nd] = fr; }
+        } else if (fr < fs[nd - 1]) {
+            s[nd] = xr; fs[nd] = fr;
+        } else {
+            const auto xc = fr < fs[nd] ? along(-0.5) : along(0.5);
+            const double fc = eval(xc);
+            if (fc < std::min(fr, fs[nd])) { s[nd] = xc; fs[nd] = fc; }
+            else {
+                for (size_t j = 1; j <= nd; ++j) {
+                    for (size_t i = 0; i < nd; ++i) s[j][i] = s[0][i] + 0.5 * (s[j][i] - s[0][i]);
+                    fs[j] = eval(s[j]);
+                }
+            }
+        }
+    }
+    size_t b = size_t(std::min_element(fs.begin(), fs.end()) - fs.begin());
+    m.u = s[b];
+    m.f = fs[b];
+    return m;
+}
+
+std::vector<double> curvatureSigmas(const std::function<double(const std::vector<double>&)>& f, const Minimum& m,
+                                    const std::vector<double>& h, double chi2PerDof) {
+    const size_t nd = m.u.size();
+    // Hessian by central differences around the minimum; σ² = 2 (H⁻¹)_ii for χ² (Δχ² = 1).
+    std::vector<std::vector<double>> H(nd, std::vector<double>(nd, 0.0));
+    auto at = [&](size_t i, double di, size_t j, double dj) {
+        std::vector<double> u = m.u;
+        u[i] += di;
+        u[j] += dj;
+        return f(u);
+    };
+    for (size_t i = 0; i < nd; ++i) {
+        H[i][i] = (at(i, h[i], i, 0) - 2 * m.f + at(i, -h[i], i, 0)) / (h[i] * h[i]);
+        for (size_t j = 0; j < i; ++j) {
+            H[i][j] = H[j][i] = (at(i, h[i], j, h[j]) - at(i, h[i], j, -h[j]) - at(i, -h[i], j, h[j]) +
+                                 at(i, -h[i], j, -h[j])) / (4 * h[i] * h[j]);
+        }
+    }
+    const double inflate = std::sqrt(std::max(1.0, chi2PerDof));
+    std::vector<double> sig(nd, std::numeric_limits<double>::quiet_NaN());
+    if (nd == 1) {
+        if (H[0][0] > 0) sig[0] = std::sqrt(2.0 / H[0][0]) * inflate;
+    } else if (nd == 2) {
+        const double det = H[0][0] * H[1][1] - H[0][1] * H[1][0];
+        if (det > 0 && H[0][0] > 0) {
+            sig[0] = std::sqrt(2.0 * H[1][1] / det) * inflate;
+            sig[1] = std::sqrt(2.0 * H[0][0] / det) * inflate;
+        }
+    } else {
+        for (size_t i = 0; i < nd; ++i)
+            if (H[i][i] > 0) sig[i] = std::sqrt(2.0 / H[i][i]) * inflate;  // diagonal only (lower bound)
+    }
+    return sig;
+}
+
+double CandidateScore::bic() const { return chi2Train + parameters * std::log(std::max(nTrain, 1.0)); }
+
+Verdict decideVerdict(const CandidateScore& base, const std::vector<CandidateScore>& cands, double chi2All,
+                      double dofAll) {
+    Verdict v;
+    const double q = chi2Quantile(dofAll, kConsistencyQuantile);
+    for (size_t i = 0; i < cands.size(); ++i)
+        if (v.best < 0 || cands[i].bic() < cands[size_t(v.best)].bic()) v.best = int(i);
+    char buf[400];
+    if (chi2All <= q) {
+        std::snprintf(buf, sizeof buf,
+                      "baseline chi2 = %.1f over %.0f degrees of freedom is below the 0.999 quantile %.1f: the data "
+                      "agree with the baseline within the noise",
+                      chi2All, dofAll, q);
+        v.cause = "none";
+        v.reason = buf;
+        return v;
+    }
+    v.cause = "unexplained";
+    if (v.best < 0) { v.reason = "the baseline disagrees with the data and there are no candidates"; return v; }
+    const double bestBic = cands[size_t(v.best)].bic();
+    // Candidates the data cannot distinguish from the best; the simplest of them, if unique, is the winner.
+    int minK = 1 << 30, w = -1, nMin = 0;
+    for (size_t i = 0; i < cands.size(); ++i) {
+        if (cands[i].bic() >= bestBic + kBicMargin) continue;
+        if (cands[i].parameters < minK) { minK = cands[i].parameters; w = int(i); nMin = 1; }
+        else if (cands[i].parameters == minK) ++nMin;
+    }
+    if (nMin > 1) {
+        std::snprintf(buf, sizeof buf, "%d candidates with %d parameters are within dBIC < %.0f of each other: the data "
+                      "cannot tell them apart", nMin, minK, kBicMargin);
+        v.reason = buf;
+        return v;
+    }
+    const CandidateScore& c = cands[size_t(w)];
+    const double dBic = base.bic() - c.bic();
+    if (dBic <= kBicMargin) {
+        std::snprintf(buf, sizeof buf, "the best candidate '%s' improves the training BIC by only %.1f (margin %.0f)",
+                      c.cause.c_str(), dBic, kBicMargin);
+        v.reason = buf;
+        return v;
+    }
+    const double qTest = chi2Quantile(std::max(1.0, c.dofTest), kConsistencyQuantile);
+    if (c.chi2Test > qTest) {
+        std::snprintf(buf, sizeof buf,
+                      "the best candidate '%s' (dBIC %.1f on training data) leaves held-out chi2 = %.1f over %.0f "
+                      "degrees of freedom, above the 0.999 quantile %.1f: it does not explain the residual",
+                      c.cause.c_str(), dBic, c.chi2Test, c.dofTest, qTest);
+        v.reason = buf;
+        return v;
+    }
+    if (c.chi2Test >= base.chi2Test) {
+        std::snprintf(buf, sizeof buf, "the best candidate '%s' does not predict the held-out data better than the baseline",
+                      c.cause.c_str());
+        v.reason = buf;
+        return v;
+    }
+    std::snprintf(buf, sizeof buf,
+                  "'%s' lowers the training BIC by %.1f (> %.0f), no simpler or equal candidate comes within the margin, "
+                  "and its held-out chi2 = %.1f over %.0f degrees of freedom is within the noise (0.999 quantile %.1f)",
+                  c.cause.c_str(), dBic, kBicMargin, c.chi2Test, c.dofTest, qTest);
+    v.cause = c.cause;
+    v.winner = w;
+    v.reason = buf;
+    return v;
+}
+
+Gain heldOutGain(const std::vector<double>& sseB, const std::vector<double>& sseE, const std::vector<double>& n,
+                 int resamples, std::uint64_t seed) {
+    Gain g;
+    const size_t m = n.size();
+    auto stat = [&](const std::vector<double>& idx, double& rb, double& re) {
+        double sb = 0, se = 0, nn = 0;
+        for (double d : idx) {
+            const size_t i = size_t(d);
+            sb += sseB[i]; se += sseE[i]; nn += n[i];
+        }
+        rb = std::sqrt(sb / nn);
+        re = std::sqrt(se / nn);
+        return rb > 0 ? 1.0 - re / rb : 0.0;
+    };
+    std::vector<double> all(m);
+    std::iota(all.begin(), all.end(), 0.0);
+    g.reduction = stat(all, g.rmseBaseline, g.rmseExtended);
+    if (m < 2) { g.ciLo = g.ciHi = g.reduction; return g; }
+    const Interval ci = bootstrapCI(
+        all, [&](const std::vector<double>& idx) { double a, b; return stat(idx, a, b); }, resamples, 0.95, seed);
+    g.ciLo = ci.lo;
+    g.ciHi = ci.hi;
+    return g;
+}
+
+}  // namespace rasp

@@ -1,0 +1,320 @@
+#include "sandbox/track/track_command.h"
+
+#include <chrono>
+#include <csignal>
+#include <cmath>
+#include <cstdio>
+#include <cstdlib>
+#include <filesystem>
+#include <sstream>
+
+#include "render/image/color_map.h"
+#include "render/image/image.h"
+#include "sandbox/core/atomic_file.h"
+#include "sandbox/core/errors.h"
+#include "sandbox/track/track_frames.h"
+#include "sandbox/track/track_metrics.h"
+
+namespace rasp {
+
+namespace fs = std::filesystem;
+
+namespace {
+
+double number(const std::string& option, const std::string& value) {
+    char* end = nullptr;
+    const double x = std::strtod(value.c_str(), &end);
+    if (value.empty() || *end != '\0' || !std::isfinite(x))
+        throw InputError("track: " + option + ": expected a number, found '" + value + "'");
+    return x;
+}
+
+double positive(const std::string& option, const std::string& value) {
+    const double x = number(option, value);
+    if (!(x > 0)) throw InputError("track: " + option + ": expected a number > 0, found '" + value + "'");
+    return x;
+}
+
+int integer(const std::string& option, const std::string& value, int lo) {
+    const double x = number(option, value);
+    if (x != std::floor(x) || x < lo || x > 1e9)
+        throw InputError("track: " + option + ": expected an integer >= " + std::to_string(lo) + ", found '" + value + "'");
+    return int(x);
+}
+
+Vec3 vector3(const std::string& option, const std::string& value) {
+    std::stringstream ss(value);
+    std::string item;
+    std::vector<double> v;
+    while (std::getline(ss, item, ',')) v.push_back(number(option, item));
+    if (v.size() != 3) throw InputError("track: " + option + ": expected x,y,z, found '" + value + "'");
+    return {v[0], v[1], v[2]};
+}
+
+/// Bresenham line, clipped to the image.
+void drawLine(Image& im, double u0, double v0, double u1, double v1, Rgb8 c) {
+    int x0 = int(std::lround(u0)), y0 = int(std::lround(v0));
+    const int x1 = int(std::lround(u1)), y1 = int(std::lround(v1));
+    const int dx = std::abs(x1 - x0), sx = x0 < x1 ? 1 : -1;
+    const int dy = -std::abs(y1 - y0), sy = y0 < y1 ? 1 : -1;
+    int err = dx + dy;
+    for (int guard = 0; guard < 100000; ++guard) {
+        if (im.contains(x0, y0)) im.set(x0, y0, c);
+        if (x0 == x1 && y0 == y1) break;
+        const int e2 = 2 * err;
+        if (e2 >= dy) { err += dy; x0 += sx; }
+        if (e2 <= dx) { err += dx; y0 += sy; }
+    }
+}
+
+void drawCircle(Image& im, double u, double v, double r, Rgb8 c) {
+    const int n = 24;
+    for (int k = 0; k < n; ++k) {
+        const double a0 = 2 * M_PI * k / n, a1 = 2 * M_PI * (k + 1) / n;
+        drawLine(im, u + r * std::cos(a0), v + r * std::sin(a0), u + r * std::cos(a1), v + r * std::sin(a1), c);
+    }
+}
+
+/// Re-reads the frames and pipes them, with the tracks drawn, to ffmpeg (H.264) → OUT/overlay.mp4.
+bool writeOverlay(FrameSource& src, const std::vector<ImageTrack>& tracks, const TrackOptions& o) {
+    const std::string mp4 = o.outDir + "/overlay.mp4", tmp = o.outDir + "/overlay.tmp.mp4";
+    char rate[32];
+    std::snprintf(rate, sizeof rate, "%.9g", o.overlayFps);
+    const std::string cmd = "ffmpeg -nostdin -y -loglevel error -f rawvideo -pix_fmt rgb24 -s " +
+                            std::to_string(src.width()) + "x" + std::to_string(src.height()) + " -framerate " + rate +
+                            " -i - -c:v libx264 -threads 1 -pix_fmt yuv420p -vf 'pad=ceil(iw/2)*2:ceil(ih/2)*2' "
+                            "-movflags +faststart -fflags +bitexact -flags:v +bitexact " + shellQuote(tmp);
+    // If ffmpeg dies, writing to its pipe must fail with EPIPE rather than kill us with SIGPIPE.
+    struct SigpipeIgnored {
+        void (*previous)(int) = std::signal(SIGPIPE, SIG_IGN);
+        ~SigpipeIgnored() { std::signal(SIGPIPE, previous); }
+    } sigpipeIgnored;
+    FILE* p = popen(cmd.c_str(), "w");
+    if (!p) return false;
+    const int tail = 20;  // frames of history drawn behind each particle
+    src.rewind();
+    GrayFrame f;
+    bool ok = true;
+    while (ok && src.next(f)) {
+        const int k = src.index() - 1;
+        Image im(f.width, f.height);
+        for (size_t q = 0; q < f.pixels.size(); ++q) im.rgb[3 * q] = im.rgb[3 * q + 1] = im.rgb[3 * q + 2] = f.pixels[q];
+        for (const ImageTrack& t : tracks) {
+            if (t.points.front().frame > k || t.points.back().frame < k - tail) continue;
+            const Rgb8 c = idColor(uint64_t(t.id));
+            const TrackPoint* prev = nullptr;
+            for (const TrackPoint& pt : t.points) {
+                if (pt.frame > k) break;
+                if (pt.frame < k - tail) continue;
+                if (prev) drawLine(im, prev->u, prev->v, pt.u, pt.v, c);
+                prev = &pt;
+                if (pt.frame == k) drawCircle(im, pt.u, pt.v, 5.0, c);
+            }
+        }
+        ok = fwrite(im.rgb.data(), 1, im.rgb.size(), p) == im.rgb.size();
+    }
+    ok = (pclose(p) == 0) && ok;
+    if (!ok) {
+        std::error_code ec;
+        fs::remove(tmp, ec);
+        std::fprintf(stderr, "[track] warning: ffmpeg failed writing the overlay video. Command: %s\n", cmd.c_str());
+        return false;
+    }
+    std::error_code ec;
+    fs::rename(tmp, mp4, ec);
+    if (ec) throw InputError("cannot rename '" + tmp + "' to '" + mp4 + "': " + ec.message());
+    return true;
+}
+
+}  // namespace
+
+TrackOptions parseTrackArgs(const std::vector<std::string>& args) {
+    TrackOptions o;
+    for (size_t a = 0; a < args.size(); ++a) {
+        const std::string& s = args[a];
+        auto value = [&]() -> const std::string& {
+            if (a + 1 >= args.size()) throw InputError("track: " + s + " needs a value");
+            return args[++a];
+        };
+        if (s == "--camera") o.calibration = value();
+        else if (s == "-o" || s == "--out") o.outDir = value();
+        else if (s == "--fps") o.fps = positive(s, value());
+        else if (s == "--exposure-s") {
+            o.exposureS = number(s, value());
+            if (o.exposureS < 0) throw InputError("track: --exposure-s: expected a time >= 0 s");
+        } else if (s == "--plane-x" || s == "--plane-y" || s == "--plane-z" || s == "--plane") {
+            if (o.havePlane) throw InputError("track: give one measurement plane (--plane-x/-y/-z or --plane), not several");
+            o.plane = parsePlaneOption(s, value());
+            o.havePlane = true;
+        } else if (s == "--surface" || s == "--surface-x" || s == "--surface-y" || s == "--surface-z") {
+            o.surface = parsePlaneOption(s, value());
+            o.haveSurface = true;
+        } else if (s == "--surface-bounds") {
+            std::stringstream ss(value());
+            std::string item;
+            std::vector<double> v;
+            while (std::getline(ss, item, ',')) v.push_back(number(s, item));
+            if (v.size() != 6 || v[0] > v[3] || v[1] > v[4] || v[2] > v[5])
+                throw InputError("track: --surface-bounds: expected x0,y0,z0,x1,y1,z1 [m] with min <= max");
+            o.surfaceBounds = {Vec3(v[0], v[1], v[2]), Vec3(v[3], v[4], v[5])};
+            o.haveBounds = true;
+        } else if (s == "--forward") o.forward = vector3(s, value());
+        else if (s == "--up") o.up = vector3(s, value());
+        else if (s == "--threshold") o.detect.threshold = positive(s, value());
+        else if (s == "--sigma") o.detect.sigmaFactor = positive(s, value());
+        else if (s == "--min-area") o.detect.minArea = integer(s, value(), 1);
+        else if (s == "--separation") {
+            o.detect.separation = number(s, value());
+            if (o.detect.separation < 0) throw InputError("track: --separation: expected a distance >= 0 px");
+        } else if (s == "--dark") o.detect.polarity = DetectOptions::Polarity::Dark;
+        else if (s == "--both") o.detect.polarity = DetectOptions::Polarity::Both;
+        else if (s == "--roi") {
+            std::stringstream ss(value());
+            std::string item;
+            std::vector<int> v;
+            while (std::getline(ss, item, ',')) v.push_back(integer(s, item, 0));
+            if (v.size() != 4 || v[2] <= v[0] || v[3] <= v[1])
+                throw InputError("track: --roi: expected x0,y0,x1,y1 [px] with x0 < x1 and y0 < y1 (columns x0..x1-1, "
+                                 "rows y0..y1-1)");
+            for (int k = 0; k < 4; ++k) o.detect.roi[k] = v[size_t(k)];
+        }
+        else if (s == "--gate") o.link.gate = positive(s, value());
+        else if (s == "--max-step") o.link.maxStep = positive(s, value());
+        else if (s == "--max-gap") o.link.maxGap = integer(s, value(), 0);
+        else if (s == "--min-length") o.link.minLength = integer(s, value(), 2);
+        else if (s == "--bridge-gap") o.link.bridgeGap = integer(s, value(), 0);
+        else if (s == "--bridge-growth") {
+            o.link.bridgeGrowth = number(s, value());
+            if (o.link.bridgeGrowth < 0) throw InputError("track: --bridge-growth: expected a rate >= 0 px/frame");
+        } else if (s == "--fit-frames") o.fitFrames = integer(s, value(), 2);
+        else if (s == "--bins") o.bins = integer(s, value(), 1);
+        else if (s == "--background-frames") {
+            o.backgroundFrames = integer(s, value(), 1);
+            if (o.backgroundFrames % 2 == 0) throw InputError("track: --background-frames: expected an odd number");
+        } else if (s == "--no-overlay") o.overlay = false;
+        else if (s == "--overlay-fps") o.overlayFps = positive(s, value());
+        else if (s == "--quiet") o.quiet = true;
+        else if (!s.empty() && s[0] == '-') throw InputError("track: unknown option '" + s + "'");
+        else if (o.input.empty()) o.input = s;
+        else throw InputError("track: unexpected argument '" + s + "' (the input is '" + o.input + "')");
+    }
+    if (o.input.empty()) throw InputError("track: missing the input (a video file or a directory of PNG frames)");
+    if (o.calibration.empty()) throw InputError("track: missing --camera CALIBRATION.yaml");
+    if (o.outDir.empty()) throw InputError("track: missing -o OUT");
+    if (!(o.fps > 0)) throw InputError("track: missing --fps (the camera's frame rate [1/s])");
+    if (!o.havePlane)
+        throw InputError("track: missing the measurement plane: --plane-y Y (or -x, -z) or --plane px,py,pz,nx,ny,nz [m]");
+    if (o.haveBounds && !o.haveSurface) throw InputError("track: --surface-bounds needs --surface");
+    if (o.exposureS > 1.0 / o.fps) throw InputError("track: --exposure-s is longer than a frame (1/fps)");
+    return o;
+}
+
+TrackResult runTracker(const TrackOptions& o) {
+    const CalibratedCamera cam = readCameraCalibration(o.calibration);
+    const FlowFrame frame = makeFlowFrame(o.forward, o.up);
+    FrameSource src(o.input);
+    if (src.width() != cam.width || src.height() != cam.height)
+        throw InputError("track: the frames of '" + o.input + "' are " + std::to_string(src.width()) + " x " +
+                         std::to_string(src.height()) + " px, the calibration '" + o.calibration + "' is for " +
+                         std::to_string(cam.width) + " x " + std::to_string(cam.height) + " px");
+    if (o.detect.roi[0] >= src.width() || o.detect.roi[1] >= src.height())
+        throw InputError("track: --roi starts outside the " + std::to_string(src.width()) + " x " +
+                         std::to_string(src.height()) + " px frames");
+    ensureDirectory(o.outDir);
+
+    // Pass 1: the static background.
+    BackgroundModel bg(o.backgroundFrames);
+    GrayFrame f;
+    while (src.next(f)) bg.offer(f);
+    const std::vector<float> background = bg.median();
+
+    // Pass 2: detect and link.
+    src.rewind();
+    TrackLinker linker(o.link);
+    TrackResult r;
+    std::string detCsv = "frame,u,v,area,mass\n";
+    char line[160];
+    double seconds = 0, sigmaSum = 0, thresholdSum = 0;
+    while (src.next(f)) {
+        const auto t0 = std::chrono::steady_clock::now();
+        const FrameDetections d = detectParticles(f, background, o.detect);
+        linker.add(d.particles);
+        seconds += std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+        for (const Detection& p : d.particles) {
+            std::snprintf(line, sizeof line, "%d,%.6f,%.6f,%d,%.6g\n", r.frames, p.u, p.v, p.area, p.mass);
+            detCsv += line;
+        }
+        r.detections += static_cast<long long>(d.particles.size());
+        sigmaSum += d.sigma;
+        thresholdSum += d.threshold;
+        ++r.frames;
+    }
+    const std::vector<ImageTrack> tracks = linker.finish();
+    r.detectLinkSeconds = seconds;
+    const std::vector<WorldTrack> world =
+        toWorld(tracks, cam, o.plane, FrameTiming{o.fps, 0.5 * o.exposureS}, o.fitFrames);
+    r.tracks = world.size();
+    const std::vector<WorldTrack> counted =
+        o.haveSurface ? atSurfaceCrossing(world, o.surface, o.haveBounds ? &o.surfaceBounds : nullptr, o.fitFrames)
+                      : world;
+
+    Json extra = Json::object();
+    extra["input"] = o.input;
+    extra["calibration"] = o.calibration;
+    extra["frames"] = int64_t(r.frames);
+    extra["fps"] = o.fps;
+    extra["exposure_s"] = o.exposureS;
+    extra["image_size"] = Json::array({src.width(), src.height()});
+    extra["detections"] = int64_t(r.detections);
+    extra["noise_sigma_mean"] = r.frames ? Json(sigmaSum / r.frames) : Json(nullptr);
+    extra["threshold_mean"] = r.frames ? Json(thresholdSum / r.frames) : Json(nullptr);
+    extra["tracks"] = int64_t(r.tracks);
+    if (o.haveSurface) {
+        Json sj = Json::object();
+        sj["point"] = Json::array({o.surface.point.x(), o.surface.point.y(), o.surface.point.z()});
+        sj["normal"] = Json::array({o.surface.normal.x(), o.surface.normal.y(), o.surface.normal.z()});
+        if (o.haveBounds) {
+            const Vec3 &lo = o.surfaceBounds.lo, &hi = o.surfaceBounds.hi;
+            sj["bounds"]["min"] = Json::array({lo.x(), lo.y(), lo.z()});
+            sj["bounds"]["max"] = Json::array({hi.x(), hi.y(), hi.z()});
+        }
+        extra["surface"] = sj;
+    }
+    Json det = Json::object();
+    det["threshold"] = o.detect.threshold > 0 ? Json(o.detect.threshold) : Json("auto");
+    det["sigma_factor"] = o.detect.sigmaFactor;
+    det["min_area_px"] = int64_t(o.detect.minArea);
+    det["separation_px"] = o.detect.separation;
+    det["polarity"] = o.detect.polarity == DetectOptions::Polarity::Bright ? "bright"
+                      : o.detect.polarity == DetectOptions::Polarity::Dark ? "dark"
+                                                                           : "both";
+    det["roi"] = Json::array({o.detect.roi[0], o.detect.roi[1], std::min(o.detect.roi[2], src.width()),
+                              std::min(o.detect.roi[3], src.height())});
+    extra["detect"] = det;
+    Json link = Json::object();
+    link["gate_px"] = o.link.gate;
+    link["max_step_px"] = o.link.maxStep;
+    link["max_gap"] = int64_t(o.link.maxGap);
+    link["min_length"] = int64_t(o.link.minLength);
+    link["bridge_gap"] = int64_t(o.link.bridgeGap);
+    link["bridge_growth_px_per_frame"] = o.link.bridgeGrowth;
+    extra["link"] = link;
+
+    writeFileAtomic(o.outDir + "/detections.csv", detCsv);
+    writeFileAtomic(o.outDir + "/tracks.csv", tracksCsv(world));
+    writeFileAtomic(o.outDir + "/metrics.json",
+                    trackMetricsJson(counted, frame, o.plane, "footage:" + o.input, o.fitFrames, o.bins, extra).dump(2) + "\n");
+    writeFileAtomic(o.outDir + "/metrics.csv", trackMetricsCsv(counted, frame, o.plane));
+    if (o.overlay) writeOverlay(src, tracks, o);
+    if (!o.quiet)
+        std::fprintf(stderr, "[track] %d frames, %lld detections, %zu tracks; detection + linking %.3f s (%.1f frames/s) -> %s\n",
+                     r.frames, r.detections, r.tracks, seconds, seconds > 0 ? r.frames / seconds : 0.0, o.outDir.c_str());
+    return r;
+}
+
+int trackCommand(const std::vector<std::string>& args) {
+    runTracker(parseTrackArgs(args));
+    return 0;
+}
+
+}  // namespace rasp

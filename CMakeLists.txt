@@ -117,7 +117,7 @@ add_executable(rasp_tests
 target_link_libraries(rasp_tests PRIVATE rasp_cli_commands doctest::doctest)
 # The sweep tests run cases through the sandbox binary.
 add_dependencies(rasp_tests sandbox)
-target_compile_definitions(rasp_tests PRIVATE RASP_SANDBOX_EXE="$<TARGET_FILE:sandbox>")
+target_compile_definitions(rasp_tests PRIVATE RASP_SANDBOX_EXE="$<TARGET_FILE:sandbox>" RASP_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
 doctest_discover_tests(rasp_tests WORKING_DIRECTORY ${CMAKE_SOURCE_DIR} ADD_LABELS 1)
 
 add_executable(rasp_bench bench/neighbor_bench.cpp bench/render_bench.cpp)

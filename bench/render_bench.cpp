@@ -17,6 +17,7 @@
 #include <string>
 
 #include "render/camera/camera.h"
+#include "sandbox/core/build_info.h"
 #include "render/image/color_map.h"
 #include "render/image/image.h"
 #include "render/frames/offscreen_renderer.h"
@@ -60,7 +61,7 @@ int renderBench(int frames) {
     std::uniform_real_distribution<double> fx(-0.040, 0.040), fy(-0.010, 0.010), fz(0.012, 0.052);
     while (fc.sphereCenters.size() < 40000) add({fx(rng), fy(rng), fz(rng)});
 
-    const GeneratedPart cutter = generatePartFromFile(std::string(RASP_SOURCE_DIR) + "/assets/cutter_default.yaml");
+    const GeneratedPart cutter = generatePartFromFile(std::string(sourceDir()) + "/assets/cutter_default.yaml");
     // As in scenes/dual_rasp.yaml: axes along y, centres 24 mm either side of the gap, 28 mm up.
     const Mat3 axisAlongY = Eigen::AngleAxisd(0.5 * 3.14159265358979323846, Vec3::UnitX()).toRotationMatrix();
     fc.meshes.push_back({&cutter.mesh, axisAlongY, Vec3(-0.024, 0, 0.028), Rgb8{170, 175, 185}, false});

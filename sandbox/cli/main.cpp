@@ -6,6 +6,7 @@
 #include <string>
 
 #include "render/frames/render_command.h"
+#include "sandbox/core/build_info.h"
 #include "sandbox/geometry/bullet_settings.h"
 #include "sandbox/compare/compare_command.h"
 #include "sandbox/diagnose/diagnose_command.h"
@@ -91,7 +92,7 @@ int main(int argc, char** argv) {
             return 3;
         }
         if (cmd == "version") {
-            std::printf("rasp-dem %s\n", RASP_GIT_VERSION);
+            std::printf("rasp-dem %s\n", rasp::gitVersion());
             return 0;
         }
         if (cmd == "check") {

@@ -5,6 +5,7 @@ add_library(rasp_core STATIC
   json_writer.cpp
   yaml_reader.cpp
   atomic_file.h
+  build_info.h
   binary_blob.h
   errors.h
   json_writer.h
@@ -16,5 +17,7 @@ add_library(rasp_core STATIC
 target_link_libraries(rasp_core PUBLIC Eigen3::Eigen yaml-cpp OpenMP::OpenMP_CXX)
 # Every header is included from the repository root ("sandbox/core/types.h", "render/image/image.h").
 target_include_directories(rasp_core PUBLIC ${PROJECT_SOURCE_DIR})
-target_compile_definitions(rasp_core PUBLIC RASP_GIT_VERSION="${RASP_GIT_VERSION}"
-  RASP_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+# The version and source path live in one generated file (build_info.h), not in compile definitions,
+# so that a new commit recompiles one file instead of every file of every layer.
+configure_file(build_info.cpp.in ${CMAKE_CURRENT_BINARY_DIR}/build_info.cpp @ONLY)
+target_sources(rasp_core PRIVATE ${CMAKE_CURRENT_BINARY_DIR}/build_info.cpp)

@@ -1,4 +1,5 @@
 #include "sandbox/run/bed_cache.h"
+#include "sandbox/core/build_info.h"
 
 #include <fcntl.h>
 #include <sys/file.h>
@@ -59,7 +60,7 @@ bool prepareBeds(Scene& scene, const BedRunner& run, bool quiet) {
         if (g.bedScene.empty()) continue;
         char key[32];
         std::snprintf(key, sizeof key, "%016llx",
-                      static_cast<unsigned long long>(fnv1a(sceneSourceText(g.bedScene) + "\n" + RASP_GIT_VERSION)));
+                      static_cast<unsigned long long>(fnv1a(sceneSourceText(g.bedScene) + "\n" + gitVersion())));
         const std::string dir = bedCacheRoot() + "/beds/" + fs::path(g.bedScene).stem().string() + "-" + key;
         const std::string csv = dir + "/particles_final.csv";
         if (fs::exists(csv)) {

@@ -1,4 +1,5 @@
 #include "sandbox/run/run_command.h"
+#include "sandbox/core/build_info.h"
 
 #include <omp.h>
 
@@ -444,7 +445,7 @@ int runScene(const RunOptions& opt) {
     j["scene"] = scene.file;
     j["name"] = scene.name;
     j["status"] = status;
-    j["git_version"] = RASP_GIT_VERSION;
+    j["git_version"] = gitVersion();
     j["contact_model"] = scene.contactModel;
     j["particles"] = int64_t(w.size());
     j["clumps"] = int64_t(w.clumps.size());

@@ -5,22 +5,22 @@
 
 #include <string>
 
-#include "sandbox/core/json_writer.h"
+#include "sandbox/core/json.h"
 
 namespace rasp::test {
 
 /// The candidate entry of `cause` in a diagnosis (fails the test if there is none).
 inline const rasp::Json& candidate(const rasp::Json& d, const std::string& cause) {
-    for (const rasp::Json& c : d["candidates"].asArray())
-        if (c["cause"].asString() == cause) return c;
+    for (const rasp::Json& c : d["candidates"])
+        if (c["cause"].get<std::string>() == cause) return c;
     FAIL("no candidate " << cause);
     return d;
 }
 
 /// The extension reduces the held-out error, and the bootstrap interval of the reduction excludes 0.
 inline void requireGain(const rasp::Json& d) {
-    CHECK(d["gain"]["reduction"].asDouble() > 0);
-    CHECK(d["gain"]["ci95"][0].asDouble() > 0);
+    CHECK(d["gain"]["reduction"].get<double>() > 0);
+    CHECK(d["gain"]["ci95"][0].get<double>() > 0);
 }
 
 }  // namespace rasp::test

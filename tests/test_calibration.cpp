@@ -6,7 +6,7 @@
 #include <cstdlib>
 #include <string>
 
-#include "sandbox/core/json_writer.h"
+#include "sandbox/core/json.h"
 #include "sandbox/run/run_command.h"
 #include "tests/run_helpers.h"
 
@@ -17,7 +17,7 @@ using rasp::test::quickMode;
 rasp::Json runAndReadSummary(const std::string& scene, const std::string& out,
                              const std::vector<std::string>& sets = {}) {
     REQUIRE(rasp::test::runQuiet(scene, out, sets) == 0);
-    return rasp::Json::parseFile(out + "/summary.json");
+    return rasp::readJsonFile(out + "/summary.json");
 }
 
 }  // namespace
@@ -30,10 +30,10 @@ TEST_CASE("drop test measures the input particle-tool restitution e_pt = 0.65 wi
     // gravity during the 70 µs contact).
     const rasp::Json s = runAndReadSummary("scenes/drop_test.yaml", "build/test_out/drop_test");
     const rasp::Json& e = s["experiment"];
-    REQUIRE(e["complete"].asDouble() == 1.0);
-    CHECK(e["restitution"].asDouble() == doctest::Approx(0.65).epsilon(0.005 / 0.65));
+    REQUIRE(e["complete"].get<double>() == 1.0);
+    CHECK(e["restitution"].get<double>() == doctest::Approx(0.65).epsilon(0.005 / 0.65));
     // Free fall from 50 mm: v = sqrt(2 g h) = 0.9905 m/s (within the g·dt of one step).
-    CHECK(e["impact_speed"].asDouble() == doctest::Approx(std::sqrt(2 * 9.81 * 0.05)).epsilon(1e-3));
+    CHECK(e["impact_speed"].get<double>() == doctest::Approx(std::sqrt(2 * 9.81 * 0.05)).epsilon(1e-3));
 }
 
 TEST_CASE("drop test restitution follows the input at other e (0.3 and 0.9)") {
@@ -41,7 +41,7 @@ TEST_CASE("drop test restitution follows the input at other e (0.3 and 0.9)") {
         const rasp::Json s = runAndReadSummary("scenes/drop_test.yaml", "build/test_out/drop_test_e",
                                                {"interactions.1.restitution=" + std::to_string(ein),
                                                 "time.duration=0.102"});
-        CHECK(s["experiment"]["restitution"].asDouble() == doctest::Approx(ein).epsilon(0.005 / ein));
+        CHECK(s["experiment"]["restitution"].get<double>() == doctest::Approx(ein).epsilon(0.005 / ein));
     }
 }
 
@@ -53,7 +53,7 @@ TEST_CASE("inclined plane measures the particle-tool friction mu_pt = 0.154 with
     // Skipped in the sanitizer run (1.4 million steps).
     const rasp::Json s = runAndReadSummary("scenes/inclined_plane.yaml", "build/test_out/inclined_plane");
     const rasp::Json& e = s["experiment"];
-    REQUIRE(e["complete"].asDouble() == 1.0);
-    CHECK(e["friction_coefficient"].asDouble() == doctest::Approx(0.154).epsilon(0.003 / 0.154));
-    CHECK(s["status"].asString() == "complete (experiment finished)");
+    REQUIRE(e["complete"].get<double>() == 1.0);
+    CHECK(e["friction_coefficient"].get<double>() == doctest::Approx(0.154).epsilon(0.003 / 0.154));
+    CHECK(s["status"].get<std::string>() == "complete (experiment finished)");
 }

@@ -15,7 +15,7 @@
 #include "sandbox/core/atomic_file.h"
 #include "sandbox/compare/compare_command.h"
 #include "sandbox/core/errors.h"
-#include "sandbox/core/json_writer.h"
+#include "sandbox/core/json.h"
 #include "tests/run_helpers.h"
 #include "tests/study_materials.h"
 
@@ -101,14 +101,14 @@ TEST_CASE("compare takes results folders: footage without masses, fates or an an
     o.resamples = 200;
     o.quiet = true;
     REQUIRE(rasp::compareCommand(o) == 0);
-    const rasp::Json j = rasp::Json::parseFile(dir + "/cmp/compare.json");
+    const rasp::Json j = rasp::readJsonFile(dir + "/cmp/compare.json");
     const rasp::Json& foot = j["designs"][1];
-    CHECK(foot["label"].asString() == "footage");
+    CHECK(foot["label"].get<std::string>() == "footage");
     // Δ mean speed = mean(1.1 v) − mean(v), to rounding (1e-12 relative).
-    CHECK(foot["speed"]["delta_mean"].asDouble() == doctest::Approx((footSum - simSum) / n).epsilon(1e-12));
-    CHECK(foot["elevation"]["n"].asInt() == 0);
-    CHECK(j["designs"][0]["elevation"]["n"].asInt() == 4);
-    CHECK(foot["capture"].isNull());
+    CHECK(foot["speed"]["delta_mean"].get<double>() == doctest::Approx((footSum - simSum) / n).epsilon(1e-12));
+    CHECK(foot["elevation"]["n"].get<int64_t>() == 0);
+    CHECK(j["designs"][0]["elevation"]["n"].get<int64_t>() == 4);
+    CHECK(foot["capture"].is_null());
     const std::string md = slurp(dir + "/cmp/compare.md");
     CHECK(md.find("not observed") != std::string::npos);
     // The run folder was used as it is, not run again.

@@ -14,7 +14,7 @@
 #include "sandbox/diagnose/diagnose_command.h"
 #include "sandbox/diagnose/drop_simulator.h"
 #include "sandbox/engine/fluid_drag.h"
-#include "sandbox/core/json_writer.h"
+#include "sandbox/core/json.h"
 #include "sandbox/stats/model_selection.h"
 #include "sandbox/scene/scene.h"
 #include "tests/diagnosis_checks.h"
@@ -144,8 +144,8 @@ TEST_CASE("diagnose drop_test: clean data give none (several seeds)") {
     for (int s = 0; s < seeds; ++s) {
         rasp::truth::DropTruth p;  // e = 0.65 as in the scene, vacuum
         const rasp::Json d = diagnoseTruth(p, 100 + s, "clean");
-        INFO("seed " << s << ": " << d["verdict_reason"].asString());
-        CHECK(d["verdict"].asString() == "none");
+        INFO("seed " << s << ": " << d["verdict_reason"].get<std::string>());
+        CHECK(d["verdict"].get<std::string>() == "none");
     }
 }
 
@@ -158,10 +158,10 @@ TEST_CASE("diagnose drop_test: hidden restitution offset is found and recalibrat
         rasp::truth::DropTruth p;
         p.restitution = draw(g, 0.5, 0.6);  // the scene says 0.65
         const rasp::Json d = diagnoseTruth(p, 11 + 100 * trial, "offset");
-        INFO("trial " << trial << ": " << d["verdict_reason"].asString());
-        CHECK(d["verdict"].asString() == "restitution_offset");
+        INFO("trial " << trial << ": " << d["verdict_reason"].get<std::string>());
+        CHECK(d["verdict"].get<std::string>() == "restitution_offset");
         // recovered within 0.003 (the DEM realises its input e to ≈ 2e-4 at the diagnosis' contact step)
-        CHECK(candidate(d, "restitution_offset")["parameters"]["restitution"].asDouble() ==
+        CHECK(candidate(d, "restitution_offset")["parameters"]["restitution"].get<double>() ==
               doctest::Approx(p.restitution).epsilon(0.005));
         requireGain(d);
     }
@@ -174,10 +174,10 @@ TEST_CASE("diagnose drop_test: hidden air drag is found and its scale recovered"
         rasp::truth::DropTruth p;
         p.fluidDensity = draw(g, 0.9, 1.3);  // air between 1500 m altitude and a cold day
         const rasp::Json d = diagnoseTruth(p, 12 + 100 * trial, "drag");
-        INFO("trial " << trial << ": " << d["verdict_reason"].asString());
-        CHECK(d["verdict"].asString() == "air_drag");
+        INFO("trial " << trial << ": " << d["verdict_reason"].get<std::string>());
+        CHECK(d["verdict"].get<std::string>() == "air_drag");
         // the fitted C_d scale times the assumed air density recovers the truth's ρ_f within 10 %
-        CHECK(candidate(d, "air_drag")["parameters"]["drag_coefficient_scale"].asDouble() * 1.204 ==
+        CHECK(candidate(d, "air_drag")["parameters"]["drag_coefficient_scale"].get<double>() * 1.204 ==
               doctest::Approx(p.fluidDensity).epsilon(0.10));
         requireGain(d);
     }
@@ -190,14 +190,14 @@ TEST_CASE("diagnose drop_test: hidden velocity-dependent restitution is found" *
         p.restitution = draw(g, 0.9, 0.98);
         p.yieldVelocity = std::exp(draw(g, std::log(0.005), std::log(0.03)));
         const rasp::Json d = diagnoseTruth(p, 13 + 100 * trial, "vdr");
-        INFO("trial " << trial << ": " << d["verdict_reason"].asString());
-        CHECK(d["verdict"].asString() == "velocity_dependent_restitution");
+        INFO("trial " << trial << ": " << d["verdict_reason"].get<std::string>());
+        CHECK(d["verdict"].get<std::string>() == "velocity_dependent_restitution");
         const rasp::Json& c = candidate(d, "velocity_dependent_restitution");
-        CHECK(c["parameters"]["yield_velocity"].asDouble() == doctest::Approx(p.yieldVelocity).epsilon(0.25));
+        CHECK(c["parameters"]["yield_velocity"].get<double>() == doctest::Approx(p.yieldVelocity).epsilon(0.25));
         // The best-determined combination, e at the reference impact speed, within 0.01 of the truth's
         // e_0 e_Th(v_ref) (Thornton 1997 eq. 41, evaluated here independently of the fit's coordinates).
-        const double vRef = c["parameters"]["reference_speed"].asDouble();
-        CHECK(c["parameters"]["restitution_at_reference_speed"].asDouble() ==
+        const double vRef = c["parameters"]["reference_speed"].get<double>();
+        CHECK(c["parameters"]["restitution_at_reference_speed"].get<double>() ==
               doctest::Approx(p.restitution * rasp::thorntonRestitution(vRef, p.yieldVelocity)).epsilon(0.01));
         requireGain(d);
     }
@@ -211,8 +211,8 @@ TEST_CASE("diagnose drop_test: an effect outside the vocabulary gives unexplaine
         rasp::truth::DropTruth p;
         p.extraAx = draw(g, 0.05, 0.2);
         const rasp::Json d = diagnoseTruth(p, 14 + 100 * trial, "sideways");
-        INFO("trial " << trial << ": " << d["verdict_reason"].asString());
-        CHECK(d["verdict"].asString() == "unexplained");
+        INFO("trial " << trial << ": " << d["verdict_reason"].get<std::string>());
+        CHECK(d["verdict"].get<std::string>() == "unexplained");
     }
 }
 
@@ -226,22 +226,22 @@ TEST_CASE("diagnose command writes diagnosis.json with the documented fields, di
     o.resamples = 200;
     o.plots = !rasp::test::quickMode();  // matplotlib under the sanitizer build only slows it down
     const rasp::Json ret = rasp::runDiagnosis(o);
-    const rasp::Json d = rasp::Json::parseFile(dir / "out/diagnosis.json");
-    CHECK(d["kind"].asString() == "drop_test");
-    CHECK(d["verdict"].asString() == ret["verdict"].asString());
-    CHECK(d["baseline"]["rmse"].asDouble() > 0);
-    CHECK(d["baseline"]["chi2_per_dof"].asDouble() > 0);
-    REQUIRE(d["candidates"].asArray().size() == 3);
-    for (const rasp::Json& c : d["candidates"].asArray()) {
-        CHECK(!c["cause"].asString().empty());
-        CHECK(c["parameters"].asObject().size() >= 1);
-        CHECK(c["uncertainty_1sigma"].asObject().size() >= 1);
-        CHECK(c["heldout_rmse"].asDouble() > 0);
-        CHECK(std::isfinite(c["bic"].asDouble()));
+    const rasp::Json d = rasp::readJsonFile(dir / "out/diagnosis.json");
+    CHECK(d["kind"].get<std::string>() == "drop_test");
+    CHECK(d["verdict"].get<std::string>() == ret["verdict"].get<std::string>());
+    CHECK(d["baseline"]["rmse"].get<double>() > 0);
+    CHECK(d["baseline"]["chi2_per_dof"].get<double>() > 0);
+    REQUIRE(d["candidates"].size() == 3);
+    for (const rasp::Json& c : d["candidates"]) {
+        CHECK(!c["cause"].get<std::string>().empty());
+        CHECK(c["parameters"].size() >= 1);
+        CHECK(c["uncertainty_1sigma"].size() >= 1);
+        CHECK(c["heldout_rmse"].get<double>() > 0);
+        CHECK(std::isfinite(c["bic"].get<double>()));
     }
     for (const char* k : {"heldout_rmse_baseline", "heldout_rmse_extended", "reduction"})
-        CHECK(std::isfinite(d["gain"][k].asDouble()));
-    CHECK(d["gain"]["ci95"].asArray().size() == 2);
+        CHECK(std::isfinite(d["gain"][k].get<double>()));
+    CHECK(d["gain"]["ci95"].size() == 2);
     const std::string md = rasp::readWholeFile(dir / "out/diagnosis.md");
     CHECK(md.find("**Verdict: `none`**") != std::string::npos);
     if (o.plots)

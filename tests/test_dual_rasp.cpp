@@ -18,7 +18,7 @@
 #include <string>
 #include <vector>
 
-#include "sandbox/core/json_writer.h"
+#include "sandbox/core/json.h"
 #include "sandbox/run/run_command.h"
 #include "tests/run_helpers.h"
 
@@ -54,12 +54,12 @@ TEST_CASE("the Dual-Rasp preview throws cuttings up through the gap, the cutters
           "no particle is lost" * doctest::skip(quickMode())) {
     const std::string dir = "build/test_out/dual_rasp/preview";
     REQUIRE(run(dir, {"output.plots=false"}) == 0);
-    const rasp::Json m = rasp::Json::parseFile(dir + "/metrics.json");
-    const rasp::Json s = rasp::Json::parseFile(dir + "/summary.json");
+    const rasp::Json m = rasp::readJsonFile(dir + "/metrics.json");
+    const rasp::Json s = rasp::readJsonFile(dir + "/summary.json");
 
     // Cuttings are produced, and every one crossed z = 38 mm upwards between the cutter axes.
     const auto rows = csvRows(dir + "/metrics.csv");
-    const int64_t n = m["cuttings"]["count"].asInt();
+    const int64_t n = m["cuttings"]["count"].get<int64_t>();
     CHECK(n >= 20);
     REQUIRE(rows.size() == size_t(n));
     int left = 0, right = 0;
@@ -74,19 +74,19 @@ TEST_CASE("the Dual-Rasp preview throws cuttings up through the gap, the cutters
     CHECK(left > 0);
     CHECK(right > 0);
     // The flow is thrown upward: the median elevation is above 45 deg.
-    CHECK(m["metrics"]["elevation"]["percentiles"]["50"].asDouble() > 45.0);
+    CHECK(m["metrics"]["elevation"]["percentiles"]["50"].get<double>() > 45.0);
 
     // The bed resists the cutting: torque about the spin direction is negative, the drive power positive.
     for (const char* c : {"cutter_left", "cutter_right"}) {
         CAPTURE(c);
-        CHECK(m["loads"]["tools"][c]["axis_torque_mean"].asDouble() < 0);
-        CHECK(m["loads"]["tools"][c]["drive_power_mean"].asDouble() > 0);
+        CHECK(m["loads"]["tools"][c]["axis_torque_mean"].get<double>() < 0);
+        CHECK(m["loads"]["tools"][c]["drive_power_mean"].get<double>() > 0);
     }
 
     // No particle lost or duplicated: the final file lists the same number of spheres as the run
     // started with, ids 0..n-1 once each, all finite and above the floor (none tunnelled through it).
     const auto parts = csvRows(dir + "/particles_final.csv");
-    CHECK(parts.size() == size_t(s["particles"].asInt()));
+    CHECK(parts.size() == size_t(s["particles"].get<int64_t>()));
     std::set<long> ids;
     for (const auto& p : parts) {
         ids.insert(std::stol(p[0]));

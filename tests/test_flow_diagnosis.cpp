@@ -146,9 +146,9 @@ TEST_CASE("diagnose flow_tracks: clean tracks give none (several seeds)") {
         rasp::truth::FlightTruth p;  // vacuum, as the scene
         const auto t0 = std::chrono::steady_clock::now();
         const rasp::Json d = diagnoseFlowTruth(p, flowCamera(), 200 + uint64_t(s), "clean", s != 1);
-        INFO("seed " << s << ": " << d["verdict_reason"].asString());
-        CHECK(d["verdict"].asString() == "none");
-        MESSAGE("clean seed " << s << ": chi2/dof " << d["baseline"]["chi2_per_dof"].asDouble() << ", "
+        INFO("seed " << s << ": " << d["verdict_reason"].get<std::string>());
+        CHECK(d["verdict"].get<std::string>() == "none");
+        MESSAGE("clean seed " << s << ": chi2/dof " << d["baseline"]["chi2_per_dof"].get<double>() << ", "
                               << std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count() << " s");
     }
 }
@@ -159,18 +159,18 @@ TEST_CASE("diagnose flow_tracks: hidden air drag is found and its C_d scale reco
     p.fluidDensity = 1.204;               // the candidate's still air
     p.dragScale = draw(g, 0.5, 2.0);      // a drag coefficient off the correlation by up to 2× (shape, roughness)
     const rasp::Json d = diagnoseFlowTruth(p, flowCamera(), 31, "drag");
-    INFO(d["verdict_reason"].asString());
-    CHECK(d["verdict"].asString() == "air_drag");
+    INFO(d["verdict_reason"].get<std::string>());
+    CHECK(d["verdict"].get<std::string>() == "air_drag");
     const rasp::Json& c = d["candidates"][0];
-    const double s = c["parameters"]["drag_coefficient_scale"].asDouble();
-    const double sig = c["uncertainty_1sigma"]["drag_coefficient_scale"].asDouble();
+    const double s = c["parameters"]["drag_coefficient_scale"].get<double>();
+    const double sig = c["uncertainty_1sigma"]["drag_coefficient_scale"].get<double>();
     // Recovered within 3 % (the fit's 1σ is ≈ 0.5–1 % at σ = 20 µm; the simulator's 1 µm step error adds
     // a bias of < 0.5 %), and within 4σ of its own stated uncertainty.
     CHECK(s == doctest::Approx(p.dragScale).epsilon(0.03));
     CHECK(std::abs(s - p.dragScale) < 4 * sig + 0.005 * p.dragScale);
-    CHECK(d["gain"]["reduction"].asDouble() > 0);
-    CHECK(d["gain"]["ci95"][0].asDouble() > 0);
-    MESSAGE("drag scale " << p.dragScale << " -> " << s << " +- " << sig << "; gain " << d["gain"]["reduction"].asDouble());
+    CHECK(d["gain"]["reduction"].get<double>() > 0);
+    CHECK(d["gain"]["ci95"][0].get<double>() > 0);
+    MESSAGE("drag scale " << p.dragScale << " -> " << s << " +- " << sig << "; gain " << d["gain"]["reduction"].get<double>());
 }
 
 TEST_CASE("diagnose flow_tracks: a Magnus-like lift (outside the vocabulary) gives unexplained") {
@@ -184,8 +184,8 @@ TEST_CASE("diagnose flow_tracks: a Magnus-like lift (outside the vocabulary) giv
     rasp::truth::FlightTruth p;
     p.magnus = draw(g, 3.0, 8.0);
     const rasp::Json d = diagnoseFlowTruth(p, flowCamera(), 32, "magnus");
-    INFO(d["verdict_reason"].asString());
-    CHECK(d["verdict"].asString() == "unexplained");
+    INFO(d["verdict_reason"].get<std::string>());
+    CHECK(d["verdict"].get<std::string>() == "unexplained");
 }
 
 TEST_CASE("diagnose flow_tracks: 3-D tracks on one plane are two measured coordinates, a tilted plane is an error") {
@@ -211,9 +211,9 @@ TEST_CASE("diagnose flow_tracks: 3-D tracks on one plane are two measured coordi
     o.quiet = true;
     o.resamples = 100;
     const rasp::Json d = rasp::runDiagnosis(o);
-    CHECK(d["measured_coordinates"].asString().find("two in-plane") != std::string::npos);
-    CHECK(d["baseline"]["nuisance_parameters_per_track"].asDouble() == 4);
-    CHECK(d["verdict"].asString() == "none");
+    CHECK(d["measured_coordinates"].get<std::string>().find("two in-plane") != std::string::npos);
+    CHECK(d["baseline"]["nuisance_parameters_per_track"].get<double>() == 4);
+    CHECK(d["verdict"].get<std::string>() == "none");
     // the same points on a plane tilted about x (a camera looking down at 30°): not a side view
     std::ostringstream tilt;
     tilt.precision(10);
@@ -310,22 +310,22 @@ TEST_CASE("diagnose flow_tracks: tracker loop: rendered and tracked flights in a
     CHECK(noise < 0.2 * 8.3e-5);  // below 0.2 px (0.083 mm/px): the tracker's sparse-case accuracy (docs/tracker.md)
 
     const rasp::Json air = diagnoseTracks(dir, renderAndTrack(dir, kFlowAirScene, "air", sets), noise, "air");
-    INFO("air: " << air["verdict_reason"].asString());
-    CHECK(air["verdict"].asString() == "air_drag");
-    const double s = air["candidates"][0]["parameters"]["drag_coefficient_scale"].asDouble();
+    INFO("air: " << air["verdict_reason"].get<std::string>());
+    CHECK(air["verdict"].get<std::string>() == "air_drag");
+    const double s = air["candidates"][0]["parameters"]["drag_coefficient_scale"].get<double>();
     // The run's drag is the correlation itself (scale 1). 5 %: the scale is resolved to ≈ 0.5 % here,
     // the rest allows for tracker errors that are not white.
     CHECK(s == doctest::Approx(1.0).epsilon(0.05));
-    CHECK(air["gain"]["reduction"].asDouble() > 0);
-    CHECK(air["gain"]["ci95"][0].asDouble() > 0);
-    MESSAGE("tracked air run: scale " << s << " +- " << air["candidates"][0]["uncertainty_1sigma"]["drag_coefficient_scale"].asDouble()
-                                      << ", baseline chi2/dof " << air["baseline"]["chi2_per_dof"].asDouble()
-                                      << ", held-out chi2/dof " << air["candidates"][0]["heldout_chi2_per_dof"].asDouble()
-                                      << ", gain " << air["gain"]["reduction"].asDouble());
+    CHECK(air["gain"]["reduction"].get<double>() > 0);
+    CHECK(air["gain"]["ci95"][0].get<double>() > 0);
+    MESSAGE("tracked air run: scale " << s << " +- " << air["candidates"][0]["uncertainty_1sigma"]["drag_coefficient_scale"].get<double>()
+                                      << ", baseline chi2/dof " << air["baseline"]["chi2_per_dof"].get<double>()
+                                      << ", held-out chi2/dof " << air["candidates"][0]["heldout_chi2_per_dof"].get<double>()
+                                      << ", gain " << air["gain"]["reduction"].get<double>());
 
     const rasp::Json vac = diagnoseTracks(dir, renderAndTrack(dir, kFlowScene, "vacuum", sets), noise, "vacuum");
-    INFO("vacuum: " << vac["verdict_reason"].asString());
-    CHECK(vac["verdict"].asString() == "none");
-    MESSAGE("tracked vacuum run: chi2/dof " << vac["baseline"]["chi2_per_dof"].asDouble() << " (third-difference estimate "
-                                            << vac["noise_estimated_m"].asDouble() * 1e6 << " um)");
+    INFO("vacuum: " << vac["verdict_reason"].get<std::string>());
+    CHECK(vac["verdict"].get<std::string>() == "none");
+    MESSAGE("tracked vacuum run: chi2/dof " << vac["baseline"]["chi2_per_dof"].get<double>() << " (third-difference estimate "
+                                            << vac["noise_estimated_m"].get<double>() * 1e6 << " um)");
 }

@@ -12,7 +12,7 @@
 #include <vector>
 
 #include "sandbox/core/atomic_file.h"
-#include "sandbox/core/json_writer.h"
+#include "sandbox/core/json.h"
 #include "sandbox/run/run_command.h"
 #include "tests/run_helpers.h"
 #include "tests/study_materials.h"
@@ -128,24 +128,24 @@ TEST_CASE("flow metrics of projectiles match projectile motion: speeds, angles, 
         }
     }
 
-    const rasp::Json m = rasp::Json::parseFile(dir + "/a/metrics.json");
-    CHECK(m["cuttings"]["count"].asInt() == 4);
-    CHECK(m["capture"]["in_cup"].asInt() == 1);
-    CHECK(m["capture"]["count_fraction"].asDouble() == doctest::Approx(0.25));
-    CHECK(m["capture"]["mass_fraction"].asDouble() == doctest::Approx(0.25));
+    const rasp::Json m = rasp::readJsonFile(dir + "/a/metrics.json");
+    CHECK(m["cuttings"]["count"].get<int64_t>() == 4);
+    CHECK(m["capture"]["in_cup"].get<int64_t>() == 1);
+    CHECK(m["capture"]["count_fraction"].get<double>() == doctest::Approx(0.25));
+    CHECK(m["capture"]["mass_fraction"].get<double>() == doctest::Approx(0.25));
     // User ranges: one of four speeds in [1.9, 2.0] (p0), three elevations in [40, 45] deg.
-    CHECK(m["metrics"]["speed"]["ranges"][0]["fraction"].asDouble() == doctest::Approx(0.25));
-    CHECK(m["metrics"]["elevation"]["ranges"][0]["fraction"].asDouble() == doctest::Approx(0.75));
-    CHECK(m["metrics"]["azimuth"]["ranges"][0]["fraction"].asDouble() == doctest::Approx(0.25));
+    CHECK(m["metrics"]["speed"]["ranges"][0]["fraction"].get<double>() == doctest::Approx(0.25));
+    CHECK(m["metrics"]["elevation"]["ranges"][0]["fraction"].get<double>() == doctest::Approx(0.75));
+    CHECK(m["metrics"]["azimuth"]["ranges"][0]["fraction"].get<double>() == doctest::Approx(0.25));
     size_t histTotal = 0;
-    for (const auto& c : m["metrics"]["speed"]["histogram"]["counts"].asArray()) histTotal += size_t(c.asInt());
+    for (const auto& c : m["metrics"]["speed"]["histogram"]["counts"]) histTotal += size_t(c.get<int64_t>());
     CHECK(histTotal == 4);
     // Ballistic landing on z = 0 of the three in flight: x = x0 + 2·vx·vz0/g for p1, p2 (range formula,
     // exact because velocity Verlet is exact for constant acceleration); p0 lands where it started.
-    const auto& pts = m["landing"]["points"].asArray();
+    const auto& pts = m["landing"]["points"];
     REQUIRE(pts.size() == 3);
     std::vector<double> xs;
-    for (const auto& p : pts) xs.push_back(p[0].asDouble());
+    for (const auto& p : pts) xs.push_back(p[0].get<double>());
     std::sort(xs.begin(), xs.end());
     CHECK(xs[0] == doctest::Approx(-0.02 - 2.0 / kG).epsilon(1e-9));
     CHECK(xs[1] == doctest::Approx(0.0).epsilon(1e-9));

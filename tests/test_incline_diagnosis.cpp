@@ -213,12 +213,12 @@ TEST_CASE("diagnose incline: a hidden friction offset in the angles is found and
     for (double f : {1.0, 2.0})
         for (int k = 0; k < 5; ++k) m.push_back(f * sledMass());
     const rasp::Json d = diagnose(kSled, incline_truth::angleCsv(T, m, true, sigma, 31), "noise_deg: " + std::to_string(sigma), "offset");
-    INFO(d["verdict_reason"].asString() << " mu " << T.muS << " sigma " << sigma);
-    CHECK(d["verdict"].asString() == "friction_offset");
+    INFO(d["verdict_reason"].get<std::string>() << " mu " << T.muS << " sigma " << sigma);
+    CHECK(d["verdict"].get<std::string>() == "friction_offset");
     const rasp::Json& c = candidate(d, "friction_offset");
     // Recovered within 3σ of the fit plus 2e-4 (the DEM–truth angle agreement, 0.005° ≈ 9e-5 in μ).
-    CHECK(std::abs(c["parameters"]["friction"].asDouble() - T.muS) <
-          3 * c["uncertainty_1sigma"]["friction"].asDouble() + 2e-4);
+    CHECK(std::abs(c["parameters"]["friction"].get<double>() - T.muS) <
+          3 * c["uncertainty_1sigma"]["friction"].get<double>() + 2e-4);
     requireGain(d);
 }
 
@@ -242,12 +242,12 @@ TEST_CASE("diagnose incline: hidden cohesion is told from a friction offset by s
     for (double f : {0.5, 2.0})
         for (int k = 0; k < 5; ++k) m.push_back(f * m0);
     const rasp::Json d = diagnose(kSled, incline_truth::angleCsv(T, m, true, sigma, 32), "noise_deg: " + std::to_string(sigma), "cohesion");
-    INFO(d["verdict_reason"].asString() << " k_c " << T.cohesion << " sigma " << sigma);
-    CHECK(d["verdict"].asString() == "cohesion");
+    INFO(d["verdict_reason"].get<std::string>() << " k_c " << T.cohesion << " sigma " << sigma);
+    CHECK(d["verdict"].get<std::string>() == "cohesion");
     const rasp::Json& c = candidate(d, "cohesion");
     // Recovered within 10 % + 3σ (the cohesive pull is 5–20 % of the load; 10 % of it is ≤ 0.03° of angle).
-    CHECK(std::abs(c["parameters"]["cohesion_energy_density"].asDouble() - T.cohesion) <
-          0.1 * T.cohesion + 3 * c["uncertainty_1sigma"]["cohesion_energy_density"].asDouble());
+    CHECK(std::abs(c["parameters"]["cohesion_energy_density"].get<double>() - T.cohesion) <
+          0.1 * T.cohesion + 3 * c["uncertainty_1sigma"]["cohesion_energy_density"].get<double>());
     requireGain(d);
 }
 
@@ -259,9 +259,9 @@ TEST_CASE("diagnose incline: cohesion from one sled mass is not identifiable and
     T.eStar = eStarStudy();
     T.cohesion = 4e4;
     const rasp::Json d = diagnose(kSled, incline_truth::angleCsv(T, std::vector<double>(10, m0), false, 0.1, 33), "noise_deg: 0.1", "coh1");
-    INFO(d["verdict_reason"].asString());
-    CHECK(d["verdict"].asString() != "cohesion");
-    CHECK(d["verdict"].asString() != "none");
+    INFO(d["verdict_reason"].get<std::string>());
+    CHECK(d["verdict"].get<std::string>() != "cohesion");
+    CHECK(d["verdict"].get<std::string>() != "none");
 }
 
 TEST_CASE("diagnose incline: a hidden rolling resistance is found from a rolling sphere's angles") {
@@ -278,11 +278,11 @@ TEST_CASE("diagnose incline: a hidden rolling resistance is found from a rolling
     const double mb = rasp::InclineSimulator(rasp::loadScene(kBall)).sceneMass();
     const rasp::Json d = diagnose(kBall, incline_truth::angleCsv(T, std::vector<double>(10, mb), false, sigma, 34),
                                   "noise_deg: " + std::to_string(sigma), "rolling");
-    INFO(d["verdict_reason"].asString() << " mu_r " << T.muR << " sigma " << sigma);
-    CHECK(d["verdict"].asString() == "rolling_resistance");
+    INFO(d["verdict_reason"].get<std::string>() << " mu_r " << T.muR << " sigma " << sigma);
+    CHECK(d["verdict"].get<std::string>() == "rolling_resistance");
     const rasp::Json& c = candidate(d, "rolling_resistance");
-    CHECK(std::abs(c["parameters"]["rolling_friction"].asDouble() - T.muR) <
-          3 * c["uncertainty_1sigma"]["rolling_friction"].asDouble() + 2e-4);
+    CHECK(std::abs(c["parameters"]["rolling_friction"].get<double>() - T.muR) <
+          3 * c["uncertainty_1sigma"]["rolling_friction"].get<double>() + 2e-4);
     requireGain(d);
 }
 
@@ -294,12 +294,12 @@ TEST_CASE("diagnose incline: hidden kinetic friction is found from the slide s(t
     const double sigma = draw(g, 5e-6, 2e-5);
     const std::string csv = incline_truth::slideCsv(T, sledMass(), 6, 250, sigma, 0.2, 0.4, 0.05, 35);
     const rasp::Json d = diagnose(kSled, csv, "noise_m: " + std::to_string(sigma), "kinetic");
-    INFO(d["verdict_reason"].asString() << " mu_k " << T.muK << " sigma " << sigma);
-    CHECK(d["verdict"].asString() == "kinetic_friction");
+    INFO(d["verdict_reason"].get<std::string>() << " mu_k " << T.muK << " sigma " << sigma);
+    CHECK(d["verdict"].get<std::string>() == "kinetic_friction");
     const rasp::Json& c = candidate(d, "kinetic_friction");
     // Within 3σ + 5e-4 (the 1 µm slip weakening of the DEM against the truth's abrupt drop: 1 % of the slide).
-    CHECK(std::abs(c["parameters"]["kinetic_friction"].asDouble() - T.muK) <
-          3 * c["uncertainty_1sigma"]["kinetic_friction"].asDouble() + 5e-4);
+    CHECK(std::abs(c["parameters"]["kinetic_friction"].get<double>() - T.muK) <
+          3 * c["uncertainty_1sigma"]["kinetic_friction"].get<double>() + 5e-4);
     requireGain(d);
 }
 
@@ -311,8 +311,8 @@ TEST_CASE("diagnose incline: clean angles give none (several seeds)") {
         incline_truth::Truth T;
         const rasp::Json d = diagnose(kSled, incline_truth::angleCsv(T, std::vector<double>(10, sledMass()), false, 0.1, 40 + s),
                                       "noise_deg: 0.1", "clean");
-        INFO("seed " << s << ": " << d["verdict_reason"].asString());
-        CHECK(d["verdict"].asString() == "none");
+        INFO("seed " << s << ": " << d["verdict_reason"].get<std::string>());
+        CHECK(d["verdict"].get<std::string>() == "none");
     }
 }
 
@@ -321,8 +321,8 @@ TEST_CASE("diagnose incline: a clean slide gives none") {
     incline_truth::Truth T;
     const rasp::Json d = diagnose(kSled, incline_truth::slideCsv(T, sledMass(), 6, 250, 1e-5, 0.2, 0.4, 0.05, 45),
                                   "noise_m: 1.0e-5", "cleanslide");
-    INFO(d["verdict_reason"].asString());
-    CHECK(d["verdict"].asString() == "none");
+    INFO(d["verdict_reason"].get<std::string>());
+    CHECK(d["verdict"].get<std::string>() == "none");
 }
 
 TEST_CASE("diagnose incline: friction growing with the load (outside the vocabulary) gives unexplained") {
@@ -337,8 +337,8 @@ TEST_CASE("diagnose incline: friction growing with the load (outside the vocabul
     for (double f : {0.5, 2.0})
         for (int k = 0; k < 5; ++k) m.push_back(f * m0);
     const rasp::Json d = diagnose(kSled, incline_truth::angleCsv(T, m, true, 0.1, 50), "noise_deg: 0.1", "oov");
-    INFO(d["verdict_reason"].asString());
-    CHECK(d["verdict"].asString() == "unexplained");
+    INFO(d["verdict_reason"].get<std::string>());
+    CHECK(d["verdict"].get<std::string>() == "unexplained");
 }
 
 TEST_CASE("diagnose incline: velocity-strengthening friction (outside the vocabulary) gives unexplained") {
@@ -348,8 +348,8 @@ TEST_CASE("diagnose incline: velocity-strengthening friction (outside the vocabu
     V.velocityStrengthening = 2.0;
     const rasp::Json e = diagnose(kSled, incline_truth::slideCsv(V, sledMass(), 6, 250, 1e-5, 0.2, 0.4, 0.05, 51),
                                   "noise_m: 1.0e-5", "oovslide");
-    INFO(e["verdict_reason"].asString());
-    CHECK(e["verdict"].asString() == "unexplained");
+    INFO(e["verdict_reason"].get<std::string>());
+    CHECK(e["verdict"].get<std::string>() == "unexplained");
 }
 
 TEST_CASE("measurement: incline sled_mass_kg column and noise_deg are read and checked") {

@@ -13,7 +13,7 @@
 
 #include "tests/temp_dir.h"
 #include "sandbox/core/atomic_file.h"
-#include "sandbox/core/json_writer.h"
+#include "sandbox/core/json.h"
 #include "sandbox/output/vtk_writer.h"
 
 using namespace rasp;
@@ -222,79 +222,8 @@ TEST_CASE("io: LineAppender writes complete lines and repairs a torn tail on res
 
 // ---------------------------------------------------------------- JSON
 
-TEST_CASE("io: Json builds, dumps and parses back equal") {
-    Json j = Json::object();
-    j["dt"] = 1e-6;
-    j["steps"] = 1000000;
-    j["seed"] = uint64_t(18446744073709551615ull);  // > INT64_MAX: kept as double
-    j["big"] = int64_t(INT64_MIN);
-    j["ok"] = true;
-    j["nothing"] = nullptr;
-    j["tool"]["name"] = "bucket \"B2\"\\ \n\t\r\b\f \x01\x1f end";
-    j["tool"]["unicode"] = "Ωμ 😀 ü";
-    j["list"].push_back(3);
-    j["list"].push_back(2.5);
-    j["list"].push_back("x");
-    j["list"].push_back(Json::array({1, Json::object()}));
-    j["gravity"] = Json::array({0.0, 0.0, -9.81});
-    j["empty_array"] = Json::array();
-    j["empty_object"] = Json::object();
-    j["nan"] = std::nan("");
-    j["inf"] = -std::numeric_limits<double>::infinity();
-
-    CHECK(j.size() == 13);
-    CHECK(j["list"][0].asInt() == 3);
-    CHECK(j["list"].size() == 4);
-    CHECK(j.at("tool").at("name").asString().find('"') != std::string::npos);
-
-    for (int indent : {2, 4, 0}) {
-        const std::string text = j.dump(indent);
-        Json back = Json::parse(text);
-        CHECK(back["nan"].isNull());
-        CHECK(back["inf"].isNull());
-        Json expected = j;
-        expected["nan"] = nullptr;
-        expected["inf"] = nullptr;
-        CHECK(back == expected);
-        CHECK(back.dump(indent) == text);  // stable
-        CHECK(back["tool"]["unicode"].asString() == "Ωμ 😀 ü");
-        CHECK(back["big"].asInt() == INT64_MIN);
-        CHECK(back["big"].type() == Json::Type::Int);
-        CHECK(back["dt"].type() == Json::Type::Double);
-        CHECK(back["gravity"][0].type() == Json::Type::Double);  // 0.0 stays a double
-        CHECK(back["seed"].asDouble() == 18446744073709551615.0);
-    }
-    CHECK(j.dump(0).find('\n') == std::string::npos);
-    // Unicode passes through as UTF-8 bytes, not \u escapes; control characters are escaped.
-    CHECK(j.dump().find("Ωμ 😀 ü") != std::string::npos);
-    CHECK(j.dump().find("\\u0001\\u001f") != std::string::npos);
-
-    // Member order is kept as written.
-    Json small = Json::object();
-    small["b"] = 1;
-    small["a"] = Json::array({1.5, 2});
-    small["c"]["d"] = "e";
-    CHECK(small.dump() == "{\n  \"b\": 1,\n  \"a\": [1.5, 2],\n  \"c\": {\n    \"d\": \"e\"\n  }\n}");
-    CHECK(small.dump(-1) == "{\"b\":1,\"a\":[1.5,2],\"c\":{\"d\":\"e\"}}");
-}
-
-TEST_CASE("io: Json assignment from its own members is safe") {
-    static_assert(std::is_nothrow_move_constructible_v<Json>, "vector<Json> must move, not copy");
-    Json j = Json::object();
-    j["b"]["deep"] = Json::array({1, 2, 3});
-    for (int i = 0; i < 100; ++i) j["k" + std::to_string(i)] = i;
-    j["a"] = j["b"];  // j["b"] is evaluated first; inserting "a" must not invalidate it
-    CHECK(j["a"] == j["b"]);
-    Json node = j;
-    node = node["b"];  // drill down into a subtree of itself
-    CHECK(node.at("deep").size() == 3);
-    node = std::move(node["deep"]);
-    CHECK(node.dump(-1) == "[1,2,3]");
-    node = node[1];
-    CHECK(node.asInt() == 2);
-}
-
-TEST_CASE("io: Json doubles round-trip bit-exactly") {
+// JSON is nlohmann's (sandbox/core/json.h); these tests hold the contract of the files we write with it.
+TEST_CASE("io: Json files keep key order, integers, and doubles bit-exactly; NaN and inf become null") {
     std::vector<double> values = {0.0, -0.0, 0.1, 1.0 / 3.0, 1e-6, 2.5e-5, 123456789.123456789, 1e300,
                                   -1e-300, DBL_MAX, DBL_MIN, 5e-324 /*denormal*/, 9007199254740993.0,
                                   3.0, -7.0, 1e22, 6.02214076e23};
@@ -305,83 +234,51 @@ TEST_CASE("io: Json doubles round-trip bit-exactly") {
         std::memcpy(&d, &bits, sizeof d);
         if (std::isfinite(d)) values.push_back(d);
     }
-    Json arr = Json::array();
-    for (double d : values) arr.push_back(d);
-    Json back = Json::parse(arr.dump());
-    REQUIRE(back.size() == values.size());
-    for (size_t i = 0; i < values.size(); ++i) {
-        CHECK(back[i].type() == Json::Type::Double);
-        CHECK_MESSAGE(sameBits(back[i].asDouble(), values[i]), "value " << i << ": " << arr[i].dump());
-    }
-    CHECK(Json(3.0).dump() == "3.0");
-    CHECK(Json(1e-6).dump() == "1e-06");
-    CHECK(Json(0.1).dump() == "0.1");
-}
-
-TEST_CASE("io: Json parser accepts the full grammar") {
-    Json j = Json::parse(" \r\n\t{\"a\" : [ 1 , -0 , 2.5E+3 , -1e-2 , 0.5 ] , \"b\":{}, \"c\":[],"
-                         "\"s\":\"\\\"\\\\\\/\\b\\f\\n\\r\\t\\u00e9\\u20AC\\ud83d\\ude00\","
-                         "\"t\":true,\"f\":false,\"n\":null, \"a\": \"dup\"} \n");
-    CHECK(j["a"].asString() == "dup");  // duplicate keys: last wins
-    CHECK(j["s"].asString() == "\"\\/\b\f\n\r\t\xC3\xA9\xE2\x82\xAC\xF0\x9F\x98\x80");
-    CHECK(j["t"].asBool());
-    CHECK_FALSE(j["f"].asBool());
-    CHECK(j["n"].isNull());
-    CHECK(j["b"].isObject());
-    CHECK(j["c"].isArray());
-    CHECK(j.size() == 7);
-
-    Json nums = Json::parse("[1, -0, 2.5E+3, -1e-2, 123456789012345678901234567890, 9223372036854775807]");
-    CHECK(nums[0].type() == Json::Type::Int);
-    CHECK(nums[2].asDouble() == 2500.0);
-    CHECK(nums[3].asDouble() == -0.01);
-    CHECK(nums[4].type() == Json::Type::Double);  // beyond int64
-    CHECK(nums[5].asInt() == INT64_MAX);
-    CHECK(Json::parse("\"raw UTF-8 Ω\"").asString() == "raw UTF-8 Ω");
-    CHECK(Json::parse("42").asInt() == 42);
-    CHECK(Json::parse("[[[[]]]]").dump(-1) == "[[[[]]]]");
-    CHECK(Json::parse("3") == Json(3.0));
-    CHECK(Json::parse("{\"x\":1,\"y\":2}") == Json::parse("{\"y\":2,\"x\":1.0}"));
-    CHECK(Json::parse("[1,2]") != Json::parse("[2,1]"));
-}
-
-TEST_CASE("io: Json parser rejects malformed text with an offset") {
-    const char* bad[] = {"", "   ", "[1,]", "{\"a\":1,}", "01", "1.", ".5", "-", "1e", "+1", "[1 2]",
-                         "{\"a\" 1}", "{a:1}", "\"abc", "\"a\\x\"", "\"\\u12\"", "\"\\ud800\"",
-                         "\"\\ude00\"", "\"\\ud800\\u0041\"", "tru", "nul", "[1] x", "{\"a\":1}}",
-                         "\"tab\there\"", "NaN", "Infinity", "1e999", "'a'"};
-    for (const char* text : bad) {
-        CAPTURE(text);
-        CHECK_THROWS_AS(Json::parse(text), JsonParseError);
-    }
-    try {
-        Json::parse("{\n  \"a\": [1, 2,, 3]\n}");
-        FAIL("expected an exception");
-    } catch (const JsonParseError& e) {
-        CHECK(e.offset == 15);
-        CHECK(std::string(e.what()).find("offset 15 (line 2, column 14)") != std::string::npos);
-    }
-    // Deep nesting is an error, not a stack overflow.
-    CHECK_THROWS_AS(Json::parse(std::string(100000, '[')), JsonParseError);
-
-    // Type errors say what was expected.
-    Json j = Json::parse("{\"a\":\"s\"}");
-    CHECK_THROWS_WITH(j.at("a").asDouble(), doctest::Contains("expected number, found string"));
-    CHECK_THROWS_WITH(j.at("missing"), doctest::Contains("'missing'"));
-    CHECK_THROWS_AS(Json::parse("[1]").at(size_t(3)), std::out_of_range);
-    CHECK_THROWS_AS(Json::parse("1.5").asInt(), std::runtime_error);
-}
-
-TEST_CASE("io: Json::parseFile names the file") {
+    Json j = Json::object();
+    j["z_first"] = 1;
+    j["steps"] = int64_t(INT64_MAX);
+    j["nan"] = std::nan("");
+    j["inf"] = -std::numeric_limits<double>::infinity();
+    j["name"] = "bucket \"B2\"\\ \n\t \x01 Ωμ";
+    j["values"] = Json::array();
+    for (double d : values) j["values"].push_back(d);
     TempDir t("jsonfile");
     const std::string p = t / "summary.json";
-    Json j = Json::object();
-    j["x"] = 0.1;
-    writeFileAtomic(p, j.dump() + "\n");
-    CHECK(Json::parseFile(p) == j);
-    writeFileAtomic(p, "{\"x\": }");
-    CHECK_THROWS_WITH_AS(Json::parseFile(p), doctest::Contains(p.c_str()), JsonParseError);
-    CHECK_THROWS_WITH_AS(Json::parseFile(t / "none.json"), doctest::Contains("none.json"), std::runtime_error);
+    writeFileAtomic(p, dumpJson(j) + "\n");
+    const Json back = readJsonFile(p);
+    CHECK(back.begin().key() == "z_first");  // written order, not sorted
+    CHECK(back["steps"].is_number_integer());
+    CHECK(back["steps"].get<int64_t>() == INT64_MAX);
+    CHECK(back["nan"].is_null());
+    CHECK(back["inf"].is_null());
+    CHECK(back["name"] == j["name"]);
+    REQUIRE(back["values"].size() == values.size());
+    for (size_t i = 0; i < values.size(); ++i) {
+        CHECK(back["values"][i].is_number_float());
+        CHECK_MESSAGE(sameBits(back["values"][i].get<double>(), values[i]), "value " << i);
+    }
+    CHECK(Json(3.0).dump() == "3.0");  // a double stays a double when read back
+}
+
+TEST_CASE("io: readJsonFile names the file, the line and the column of a syntax error") {
+    TempDir t("jsonfile");
+    const std::string p = t / "metrics.json";
+    writeFileAtomic(p, "{\n  \"a\": [1, 2,, 3]\n}\n");
+    CHECK_THROWS_WITH_AS(readJsonFile(p), doctest::Contains((p + ": invalid JSON at line 2, column 14").c_str()),
+                         std::runtime_error);
+    CHECK_THROWS_WITH_AS(readJsonFile(t / "none.json"), doctest::Contains(("cannot read '" + (t / "none.json")).c_str()),
+                         std::runtime_error);
+    CHECK_THROWS_WITH_AS(parseJson("[1] x", "--data"), doctest::Contains("--data: invalid JSON at line 1"),
+                         std::runtime_error);
+}
+
+TEST_CASE("io: findMember neither inserts nor throws") {
+    const Json j = parseJson("{\"a\": {\"b\": 2}, \"list\": [1]}", "test");
+    REQUIRE(findMember(j, "a") != nullptr);
+    CHECK((*findMember(j, "a"))["b"] == 2);
+    CHECK(findMember(j, "missing") == nullptr);
+    CHECK(findMember(j["list"], "a") == nullptr);  // not an object
+    CHECK(j.size() == 2);
 }
 
 // ---------------------------------------------------------------- VTK

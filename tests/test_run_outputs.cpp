@@ -8,7 +8,7 @@
 #include <string>
 
 #include "sandbox/core/atomic_file.h"
-#include "sandbox/core/json_writer.h"
+#include "sandbox/core/json.h"
 #include "sandbox/run/run_command.h"
 #include "tests/run_helpers.h"
 #include "tests/study_materials.h"
@@ -64,12 +64,12 @@ TEST_CASE("run writes summary, final CSV, VTK series, tool loads and restarts") 
     const std::string dir = "build/test_out/outputs";
     const std::string scene = writeScene(dir);
     REQUIRE(run(scene, dir + "/a", {}, false) == 0);
-    const rasp::Json s = rasp::Json::parseFile(dir + "/a/summary.json");
-    CHECK(s["particles"].asDouble() == 400);
-    CHECK(s["steps"].asDouble() == 10000);
-    CHECK(s["dt"].asDouble() == 1.2e-6);
-    CHECK(s["particle_steps_per_second"].asDouble() > 0);
-    CHECK(s["git_version"].asString().size() > 0);
+    const rasp::Json s = rasp::readJsonFile(dir + "/a/summary.json");
+    CHECK(s["particles"].get<double>() == 400);
+    CHECK(s["steps"].get<double>() == 10000);
+    CHECK(s["dt"].get<double>() == 1.2e-6);
+    CHECK(s["particle_steps_per_second"].get<double>() > 0);
+    CHECK(s["git_version"].get<std::string>().size() > 0);
     const std::string csv = slurp(dir + "/a/particles_final.csv");
     CHECK(csv.rfind("id,x,y,z,vx,vy,vz,wx,wy,wz,radius\n", 0) == 0);
     CHECK(std::count(csv.begin(), csv.end(), '\n') == 401);

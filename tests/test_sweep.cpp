@@ -25,7 +25,7 @@
 
 #include "sandbox/core/atomic_file.h"
 #include "sandbox/core/errors.h"
-#include "sandbox/core/json_writer.h"
+#include "sandbox/core/json.h"
 #include "sandbox/sweep/sweep_command.h"
 #include "sandbox/sweep/sweep_file.h"
 #include "tests/run_helpers.h"
@@ -78,10 +78,10 @@ TEST_CASE("tiny sweep: the same tables with -j 1, -j 2 and mpirun -np 2, and res
     rasp::test::TempDir tmp("sweep_tiny");
     const std::string a = tmp / "j1";
     REQUIRE(sweep(kTiny, a, 1) == 0);
-    const rasp::Json rep = rasp::Json::parseFile(a + "/sensitivity.json");
-    CHECK(rep["cases"].asInt() == 14);  // base + 3 parameters x 2 levels = 7 points, x 2 seeds
+    const rasp::Json rep = rasp::readJsonFile(a + "/sensitivity.json");
+    CHECK(rep["cases"].get<int64_t>() == 14);  // base + 3 parameters x 2 levels = 7 points, x 2 seeds
     CHECK(rep["failed_cases"].size() == 0);
-    CHECK(rep["ranking"][0]["parameter"].asString() == "pt_restitution");
+    CHECK(rep["ranking"][0]["parameter"].get<std::string>() == "pt_restitution");
 
     // Physics: for every seed, the mean bounce speed rises with e_pt (0.45 -> 0.65 -> 0.85).
     const auto rows = readCsv(a + "/cases.csv");
@@ -117,9 +117,9 @@ TEST_CASE("tiny sweep: the same tables with -j 1, -j 2 and mpirun -np 2, and res
     REQUIRE_MESSAGE(std::system(cmd.c_str()) == 0, slurp(tmp / "mpirun.log"));
     CHECK(slurp(a + "/sensitivity.json") == slurp(c + "/sensitivity.json"));
     CHECK(slurp(a + "/cases.csv") == slurp(c + "/cases.csv"));
-    const rasp::Json log = rasp::Json::parseFile(c + "/sweep_log.json");
-    CHECK(log["ranks"].asInt() == 2);
-    CHECK(log["ran_now"].asInt() == 14);
+    const rasp::Json log = rasp::readJsonFile(c + "/sweep_log.json");
+    CHECK(log["ranks"].get<int64_t>() == 2);
+    CHECK(log["ran_now"].get<int64_t>() == 14);
 }
 
 TEST_CASE("a sweep stopped by --max-cases and then killed resumes without rerunning finished cases, same table") {
@@ -157,7 +157,7 @@ TEST_CASE("a sweep stopped by --max-cases and then killed resumes without rerunn
     CHECK_FALSE(fs::exists(cut + "/sensitivity.json"));
     const auto first = finishedSummaries();
     CHECK(first.size() == 4);
-    CHECK(rasp::Json::parseFile(cut + "/sweep_log.json")["not_run"].asInt() == 10);
+    CHECK(rasp::readJsonFile(cut + "/sweep_log.json")["not_run"].get<int64_t>() == 10);
 
     // 2. The same command as a process, killed with SIGTERM once 3 more cases have finished.
     // argv is built before fork(): the test process may have OpenMP threads, so the child only execs.
@@ -194,8 +194,8 @@ TEST_CASE("a sweep stopped by --max-cases and then killed resumes without rerunn
     // 3. Resume: nothing finished is rerun, interrupted cases continue from their restart files, and the
     // table is byte-identical to the uninterrupted sweep's.
     REQUIRE(run(cut, 0) == 0);
-    const rasp::Json log = rasp::Json::parseFile(cut + "/sweep_log.json");
-    CHECK(log["ran_now"].asInt() == int64_t(14 - beforeResume.size()));
+    const rasp::Json log = rasp::readJsonFile(cut + "/sweep_log.json");
+    CHECK(log["ran_now"].get<int64_t>() == int64_t(14 - beforeResume.size()));
     for (const auto& [path, text] : beforeResume) CHECK_MESSAGE(slurp(path) == text, path << " was rerun");
     for (const auto& [path, text] : first) CHECK_MESSAGE(slurp(path) == text, path << " was rerun");
     int resumed = 0;
@@ -216,13 +216,13 @@ TEST_CASE("a case that fails at run time is reported and the other cases are ana
                                 "  particle_E: {key: materials.zirconia.youngs_modulus, levels: [5.0e11]}\n"
                                 "metrics:\n  velocity: metrics.speed.mean\n");
     REQUIRE(sweep(file, tmp / "out", 2) == 0);
-    const rasp::Json rep = rasp::Json::parseFile(tmp / "out/sensitivity.json");
+    const rasp::Json rep = rasp::readJsonFile(tmp / "out/sensitivity.json");
     REQUIRE(rep["failed_cases"].size() == 1);
-    CHECK(rep["failed_cases"][0]["case"].asString() == "0002_p002_r0");
-    CHECK(rep["failed_cases"][0]["exit_code"].asInt() == 2);
-    CHECK(rep["failed_cases"][0]["message"].asString().find("dt") != std::string::npos);
-    CHECK(rep["index"]["mean"][0][0].isNumber());  // restitution: analysed
-    CHECK(rep["index"]["mean"][1][0].isNull());    // E: no level ran
+    CHECK(rep["failed_cases"][0]["case"].get<std::string>() == "0002_p002_r0");
+    CHECK(rep["failed_cases"][0]["exit_code"].get<int64_t>() == 2);
+    CHECK(rep["failed_cases"][0]["message"].get<std::string>().find("dt") != std::string::npos);
+    CHECK(rep["index"]["mean"][0][0].is_number());  // restitution: analysed
+    CHECK(rep["index"]["mean"][1][0].is_null());    // E: no level ran
     CHECK(slurp(tmp / "out/sensitivity.md").find("Failed cases") != std::string::npos);
 }
 

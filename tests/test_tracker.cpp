@@ -14,7 +14,7 @@
 #include <sstream>
 
 #include "sandbox/core/errors.h"
-#include "sandbox/core/json_writer.h"
+#include "sandbox/core/json.h"
 #include "sandbox/track/track_command.h"
 #include "sandbox/track/track_detect.h"
 #include "sandbox/track/track_frames.h"
@@ -511,9 +511,9 @@ TEST_CASE("tracker command: PNG frames to tracks.csv, metrics.json and overlay, 
         CHECK(std::abs(frame - std::round(frame)) < 1e-6);
     }
     // metrics.json: a run's schema (what compare reads), the tracker's block, azimuth unobservable here.
-    const Json m = Json::parseFile(out + "/metrics.json");
-    CHECK(m["source"].asString() == "tracker");
-    CHECK(m["cuttings"]["count"].asInt() == int64_t(ids.size()));
+    const Json m = readJsonFile(out + "/metrics.json");
+    CHECK(m["source"].get<std::string>() == "tracker");
+    CHECK(m["cuttings"]["count"].get<int64_t>() == int64_t(ids.size()));
     // One track per particle in view for at least 3 frames (the sparse proof's result, through the command).
     std::map<int, int> seen;
     for (int k = 0; k < frames; ++k)
@@ -521,11 +521,11 @@ TEST_CASE("tracker command: PNG frames to tracks.csv, metrics.json and overlay, 
     size_t inView = 0;
     for (const auto& [id, n] : seen) inView += n >= 3;
     CHECK(ids.size() == inView);
-    CHECK(m["metrics"]["speed"]["unit"].asString() == "m/s");
-    CHECK(m["metrics"]["elevation"]["observable"].asBool());
-    CHECK_FALSE(m["metrics"]["azimuth"]["observable"].asBool());
+    CHECK(m["metrics"]["speed"]["unit"].get<std::string>() == "m/s");
+    CHECK(m["metrics"]["elevation"]["observable"].get<bool>());
+    CHECK_FALSE(m["metrics"]["azimuth"]["observable"].get<bool>());
     CHECK(m["metrics"]["speed"]["histogram"]["counts"].size() == 30);
-    CHECK(m["tracking"]["frames"].asInt() == frames);
+    CHECK(m["tracking"]["frames"].get<int64_t>() == frames);
     // The median speed is the truth's (the proof tests bound the error; here: the command's plumbing,
     // frame time and pixel-to-metre mapping included): within 1 %.
     std::vector<double> truthSpeed;
@@ -535,7 +535,7 @@ TEST_CASE("tracker command: PNG frames to tracks.csv, metrics.json and overlay, 
                                                "azimuth_deg", "mass", "detected_by", "fate"});
     std::vector<double> speed;
     for (size_t k = 1; k < mrows.size(); ++k) speed.push_back(std::stod(mrows[k][8]));
-    CHECK(m["metrics"]["speed"]["percentiles"]["50"].asDouble() == doctest::Approx(percentile(speed, 50)));
+    CHECK(m["metrics"]["speed"]["percentiles"]["50"].get<double>() == doctest::Approx(percentile(speed, 50)));
     CHECK(std::filesystem::file_size(out + "/overlay.mp4") > 1000);
     // Same input, same bytes.
     const std::string out2 = tmp / "out2";
@@ -561,14 +561,14 @@ TEST_CASE("tracker command: an MP4 decoded through ffmpeg gives the tracks of it
     a = f.args(mp4, tmp / "mp4");
     a.insert(a.end(), {"--min-area", "10", "--no-overlay"});
     REQUIRE(trackCommand(a) == 0);
-    const Json p = Json::parseFile(tmp / "png/metrics.json"), v = Json::parseFile(tmp / "mp4/metrics.json");
-    CHECK(v["tracking"]["frames"].asInt() == 30);
-    CHECK(v["cuttings"]["count"].asInt() == p["cuttings"]["count"].asInt());
+    const Json p = readJsonFile(tmp / "png/metrics.json"), v = readJsonFile(tmp / "mp4/metrics.json");
+    CHECK(v["tracking"]["frames"].get<int64_t>() == 30);
+    CHECK(v["cuttings"]["count"].get<int64_t>() == p["cuttings"]["count"].get<int64_t>());
     // Compression noise moves the centroids by ~0.1 px: speeds agree to 1 %, elevations to 1 deg.
-    CHECK(v["metrics"]["speed"]["percentiles"]["50"].asDouble() ==
-          doctest::Approx(p["metrics"]["speed"]["percentiles"]["50"].asDouble()).epsilon(0.01));
-    CHECK(std::abs(v["metrics"]["elevation"]["percentiles"]["50"].asDouble() -
-                   p["metrics"]["elevation"]["percentiles"]["50"].asDouble()) < 1.0);
+    CHECK(v["metrics"]["speed"]["percentiles"]["50"].get<double>() ==
+          doctest::Approx(p["metrics"]["speed"]["percentiles"]["50"].get<double>()).epsilon(0.01));
+    CHECK(std::abs(v["metrics"]["elevation"]["percentiles"]["50"].get<double>() -
+                   p["metrics"]["elevation"]["percentiles"]["50"].get<double>()) < 1.0);
 }
 
 TEST_CASE("tracker command: bad input is named") {

@@ -21,7 +21,7 @@
 
 #include "sandbox/core/atomic_file.h"
 #include "sandbox/core/errors.h"
-#include "sandbox/core/json_writer.h"
+#include "sandbox/core/json.h"
 #include "sandbox/output/plot_script.h"
 #include "sandbox/run/run_command.h"
 #include "sandbox/scene/scene.h"
@@ -52,7 +52,7 @@ std::vector<double> finite(const std::vector<double>& v) {
 /// metrics.json member `key` of `j`, or a null Json if absent (tracker results have no loads or capture).
 const Json& member(const Json& j, const char* key) {
     static const Json kNull;
-    return j.isObject() && j.contains(key) ? j[key] : kNull;
+    return j.is_object() && j.contains(key) ? j[key] : kNull;
 }
 
 /// metrics.csv of a run: the columns the comparison needs.
@@ -159,7 +159,7 @@ int compareCommand(const CompareOptions& opt) {
             }
         }
         readCuttings(d);
-        d.metrics = Json::parseFile(d.dir + "/metrics.json");
+        d.metrics = readJsonFile(d.dir + "/metrics.json");
         d.speed = finite(d.speed);
         d.elevation = finite(d.elevation);
         d.azimuth = finite(d.azimuth);
@@ -191,7 +191,7 @@ int compareCommand(const CompareOptions& opt) {
     {
         const Json& mass = member(member(d.metrics, "cuttings"), "mass");
         md << "| " << d.label << " | `" << d.dir << "` | " << d.speed.size() << " | "
-           << (mass.isNumber() ? fmt(1e6 * mass.asDouble()) : "n/a") << " |\n";
+           << (mass.is_number() ? fmt(1e6 * mass.get<double>()) : "n/a") << " |\n";
     }
     md << "\n";
 
@@ -254,14 +254,14 @@ int compareCommand(const CompareOptions& opt) {
     for (size_t k = 0; k < designs.size(); ++k) {
         const Design& d = designs[k];
         const Json& cap = member(d.metrics, "capture");
-        if (!cap.isObject() || !d.fatesKnown) {  // footage: where the cuttings went is not observed
+        if (!cap.is_object() || !d.fatesKnown) {  // footage: where the cuttings went is not observed
             report["designs"][k]["capture"] = Json(nullptr);
             md << "| " << d.label << " | n/a | n/a (not observed) | n/a | n/a | — |\n";
             continue;
         }
         Json cj = Json::object();
         std::string byCount = "n/a", delta = "—";
-        if (!d.inCup.empty() && !cap["count_fraction"].isNull()) {
+        if (!d.inCup.empty() && !cap["count_fraction"].is_null()) {
             const Interval ci = bootstrapCI(d.inCup, sampleMean, B, conf, seed + 200 + k);
             cj["count_fraction"] = sampleMean(d.inCup);
             cj["count_fraction_ci"] = ciJson(ci);
@@ -277,24 +277,24 @@ int compareCommand(const CompareOptions& opt) {
         }
         cj["mass_fraction"] = cap["mass_fraction"];
         report["designs"][k]["capture"] = cj;
-        md << "| " << d.label << " | " << cap["in_cup"].asInt() << " / " << d.inCup.size() << " | " << byCount << " | "
-           << (cap["mass_fraction"].isNull() ? "n/a" : fmt(100 * cap["mass_fraction"].asDouble(), 3) + " %") << " | "
-           << cap["entered_cup"].asInt() << " | " << delta << " |\n";
+        md << "| " << d.label << " | " << cap["in_cup"].get<int64_t>() << " / " << d.inCup.size() << " | " << byCount << " | "
+           << (cap["mass_fraction"].is_null() ? "n/a" : fmt(100 * cap["mass_fraction"].get<double>(), 3) + " %") << " | "
+           << cap["entered_cup"].get<int64_t>() << " | " << delta << " |\n";
     }
     md << "\n## Loads (mean over the measurement window)\n\n"
           "| design | tool | axis torque [mN·m] | drive power [W] | mean force [N] | peak force [N] |\n|---|---|---|---|---|---|\n";
     for (size_t k = 0; k < designs.size(); ++k) {
         const Json& loads = member(designs[k].metrics, "loads");
-        if (!member(loads, "tools").isObject()) continue;  // footage has no loads
+        if (!member(loads, "tools").is_object()) continue;  // footage has no loads
         Json lj = Json::object();
-        for (const auto& [tool, tj] : loads["tools"].asObject()) {
+        for (const auto& [tool, tj] : loads["tools"].items()) {
             if (!tj.contains("axis_torque_mean")) continue;
             const Json& f = tj["mean_force"];
-            const double fm = std::sqrt(f[0].asDouble() * f[0].asDouble() + f[1].asDouble() * f[1].asDouble() +
-                                        f[2].asDouble() * f[2].asDouble());
-            md << "| " << designs[k].label << " | " << tool << " | " << fmt(1e3 * tj["axis_torque_mean"].asDouble())
-               << " | " << fmt(tj["drive_power_mean"].asDouble()) << " | " << fmt(fm) << " | "
-               << fmt(tj["peak_force"].asDouble()) << " |\n";
+            const double fm = std::sqrt(f[0].get<double>() * f[0].get<double>() + f[1].get<double>() * f[1].get<double>() +
+                                        f[2].get<double>() * f[2].get<double>());
+            md << "| " << designs[k].label << " | " << tool << " | " << fmt(1e3 * tj["axis_torque_mean"].get<double>())
+               << " | " << fmt(tj["drive_power_mean"].get<double>()) << " | " << fmt(fm) << " | "
+               << fmt(tj["peak_force"].get<double>()) << " |\n";
             lj[tool] = tj;
         }
         lj["arm_mean_force"] = loads["arm_mean_force"];
@@ -302,19 +302,19 @@ int compareCommand(const CompareOptions& opt) {
     }
     const Json& armTools = member(member(designs[0].metrics, "loads"), "arm_tools");
     md << "\nArm: mean force of the tools " ;
-    if (armTools.isArray())
-        for (const auto& t : armTools.asArray()) md << "`" << t.asString() << "` ";
+    if (armTools.is_array())
+        for (const auto& t : armTools) md << "`" << t.get<std::string>() << "` ";
     md << "on the lander arm [N]:\n\n| design | Fx | Fy | Fz |\n|---|---|---|---|\n";
     for (const Design& d : designs) {
         const Json& a = member(member(d.metrics, "loads"), "arm_mean_force");
-        if (!a.isArray()) continue;
-        md << "| " << d.label << " | " << fmt(a[0].asDouble()) << " | " << fmt(a[1].asDouble()) << " | "
-           << fmt(a[2].asDouble()) << " |\n";
+        if (!a.is_array()) continue;
+        md << "| " << d.label << " | " << fmt(a[0].get<double>()) << " | " << fmt(a[1].get<double>()) << " | "
+           << fmt(a[2].get<double>()) << " |\n";
     }
     md << "\nLoads are time series (consecutive samples are correlated), so they carry no bootstrap interval.\n\n";
     md << "Plots: `compare_speed.png`, `compare_elevation.png`, `compare_azimuth.png`, `compare_capture.png`.\n";
 
-    writeFileAtomic(opt.outDir + "/compare.json", report.dump(2) + "\n");
+    writeFileAtomic(opt.outDir + "/compare.json", dumpJson(report) + "\n");
     writeFileAtomic(opt.outDir + "/compare.md", md.str());
 
     std::vector<std::string> args = {opt.outDir};

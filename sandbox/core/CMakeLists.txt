@@ -2,19 +2,19 @@
 # Layer rules: docs/architecture.md. Sources listed by hand, no globs.
 add_library(rasp_core STATIC
   atomic_file.cpp
-  json_writer.cpp
+  json.cpp
   yaml_reader.cpp
   atomic_file.h
   build_info.h
   binary_blob.h
   errors.h
-  json_writer.h
+  json.h
   parallel_loop.h
   time_format.h
   types.h
   yaml_reader.h
 )
-target_link_libraries(rasp_core PUBLIC Eigen3::Eigen yaml-cpp OpenMP::OpenMP_CXX)
+target_link_libraries(rasp_core PUBLIC Eigen3::Eigen yaml-cpp nlohmann_json::nlohmann_json OpenMP::OpenMP_CXX)
 # Every header is included from the repository root ("sandbox/core/types.h", "render/image/image.h").
 target_include_directories(rasp_core PUBLIC ${PROJECT_SOURCE_DIR})
 # The version and source path live in one generated file (build_info.h), not in compile definitions,

@@ -3,7 +3,7 @@
 #include <cstdint>
 #include <string>
 
-#include "sandbox/core/json_writer.h"
+#include "sandbox/core/json.h"
 
 namespace rasp {
 

@@ -5,7 +5,7 @@
 #include <string>
 #include <vector>
 
-#include "sandbox/core/json_writer.h"
+#include "sandbox/core/json.h"
 #include "sandbox/diagnose/measurement.h"
 #include "sandbox/stats/model_selection.h"
 

@@ -4,7 +4,7 @@
 // air_drag and the verdict rule of model_selection.h. Method and equations: docs/diagnose.md.
 #include <cstdint>
 
-#include "sandbox/core/json_writer.h"
+#include "sandbox/core/json.h"
 #include "sandbox/diagnose/measurement.h"
 
 namespace rasp {

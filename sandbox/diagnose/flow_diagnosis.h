@@ -4,7 +4,7 @@
 // Simulation (sandbox/diagnose/flight_simulator.h), with the candidate cause air_drag and the verdict rule of
 // model_selection.h. Method and equations: docs/diagnose.md, section "Kind flow_tracks".
 #include "sandbox/diagnose/drop_diagnosis.h"  // DiagnoseSettings
-#include "sandbox/core/json_writer.h"
+#include "sandbox/core/json.h"
 #include "sandbox/diagnose/measurement.h"
 
 namespace rasp {

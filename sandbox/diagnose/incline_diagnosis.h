@@ -5,7 +5,7 @@
 // cohesion, rolling_resistance (single-sphere bodies only) and the verdict rule of model_selection.h.
 // Method, what each data layout can identify, and equations: docs/diagnose.md.
 #include "sandbox/diagnose/drop_diagnosis.h"  // DiagnoseSettings
-#include "sandbox/core/json_writer.h"
+#include "sandbox/core/json.h"
 #include "sandbox/diagnose/measurement.h"
 
 namespace rasp {

@@ -362,7 +362,7 @@ FlowMetrics::Fate FlowMetrics::fateOf(const World& w, const Cutting& c) const {
 }
 
 void FlowMetrics::write(const World& w, const std::string& sceneName, const std::string& outDir) const {
-    writeFileAtomic(outDir + "/metrics.json", report(w, sceneName).dump(2) + "\n");
+    writeFileAtomic(outDir + "/metrics.json", dumpJson(report(w, sceneName)) + "\n");
     FlowFrame frame{def_.frameForward.normalized(), def_.frameUp.normalized()};
     std::string csv = "id,time,x,y,z,vx,vy,vz,speed,elevation_deg,azimuth_deg,mass,detected_by,fate\n";
     char line[640];

@@ -24,7 +24,7 @@
 #include "sandbox/output/experiments.h"
 #include "sandbox/output/flow_metrics.h"
 #include "sandbox/output/plot_script.h"
-#include "sandbox/core/json_writer.h"
+#include "sandbox/core/json.h"
 #include "sandbox/geometry/mesh_collider.h"
 #include "sandbox/engine/simulation.h"
 #include "sandbox/engine/timestep_check.h"
@@ -478,10 +478,10 @@ int runScene(const RunOptions& opt) {
         for (const auto& [k, v] : exp->results()) e[k] = v;
         j["experiment"] = e;
     }
-    writeFileAtomic(opt.outDir + "/summary.json", j.dump(2) + "\n");
+    writeFileAtomic(opt.outDir + "/summary.json", dumpJson(j) + "\n");
     if (!opt.quiet && exitCode == 0)
         std::fprintf(stderr, "[run] done: %lld steps, %zu particles, %.2f s wall, %.3e particle-steps/s -> %s\n",
-                     w.step - firstStep, w.size(), wall, j["particle_steps_per_second"].asDouble(), opt.outDir.c_str());
+                     w.step - firstStep, w.size(), wall, j["particle_steps_per_second"].get<double>(), opt.outDir.c_str());
     return exitCode;
 }
 

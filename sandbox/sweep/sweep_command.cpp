@@ -44,7 +44,7 @@
 
 #include "sandbox/core/atomic_file.h"
 #include "sandbox/core/errors.h"
-#include "sandbox/core/json_writer.h"
+#include "sandbox/core/json.h"
 #include "sandbox/output/plot_script.h"
 #include "sandbox/scene/scene.h"
 #include "sandbox/sweep/sweep_file.h"
@@ -106,7 +106,7 @@ std::string caseName(int index, int point, int repeat) {
 
 std::string valueText(const SweepParameter& p, double v) {
     if (p.integer && v == std::round(v) && std::abs(v) < 9e15) return std::to_string(static_cast<long long>(v));
-    return Json(v).dump(0);
+    return Json(v).dump();
 }
 
 /// The number at dotted `path` of a metrics.json; NaN for null (a statistic of no cuttings).
@@ -118,17 +118,17 @@ double metricAt(const Json& root, const std::string& path, std::string& error) {
         const size_t dot = path.find('.', start);
         const std::string part = path.substr(start, dot == std::string::npos ? std::string::npos : dot - start);
         const Json* next = nullptr;
-        if (cur->isObject()) {
-            next = cur->find(part);
-        } else if (cur->isArray()) {
+        if (cur->is_object()) {
+            next = findMember(*cur, part);
+        } else if (cur->is_array()) {
             char* end = nullptr;
             const unsigned long i = std::strtoul(part.c_str(), &end, 10);
             if (!part.empty() && *end == '\0' && i < cur->size()) next = &cur->at(size_t(i));
         }
         if (!next) {
             std::string keys;
-            if (cur->isObject())
-                for (const auto& [k, v] : cur->asObject()) keys += (keys.empty() ? "" : ", ") + k;
+            if (cur->is_object())
+                for (const auto& [k, v] : cur->items()) keys += (keys.empty() ? "" : ", ") + k;
             error = "metrics.json has no '" + part + "' at '" + (walked.empty() ? "top level" : walked) + "'" +
                     (keys.empty() ? "" : " (it has: " + keys + ")");
             return kNaN;
@@ -138,12 +138,12 @@ double metricAt(const Json& root, const std::string& path, std::string& error) {
         if (dot == std::string::npos) break;
         start = dot + 1;
     }
-    if (cur->isNull()) return kNaN;
-    if (!cur->isNumber()) {
+    if (cur->is_null()) return kNaN;
+    if (!cur->is_number()) {
         error = "'" + path + "' in metrics.json is not a number";
         return kNaN;
     }
-    return cur->asDouble();
+    return cur->get<double>();
 }
 
 std::string lastLine(const std::string& path) {
@@ -315,18 +315,18 @@ int runSweep(const SweepOptions& opt, const MpiSession& mpi) {
         const std::string cj = c.dir + "/case.json";
         bool finished = false, resume = false;
         if (fs::exists(cj)) {
-            const Json old = Json::parseFile(cj);
+            const Json old = readJsonFile(cj);
             if (old["overrides"] != caseJson["overrides"])
                 throw InputError("'" + c.dir + "' holds a case with other overrides (was the sweep file changed?); "
                                  "use another -o OUT or remove that folder");
             if (fs::exists(c.dir + "/summary.json")) {
-                const std::string status = Json::parseFile(c.dir + "/summary.json")["status"].asString();
+                const std::string status = readJsonFile(c.dir + "/summary.json")["status"].get<std::string>();
                 finished = status.rfind("complete", 0) == 0 && fs::exists(c.dir + "/metrics.json");
                 resume = status == "interrupted";
             }
         } else {
             ensureDirectory(c.dir);
-            writeFileAtomic(cj, caseJson.dump(2) + "\n");
+            writeFileAtomic(cj, dumpJson(caseJson) + "\n");
         }
         if (finished) results[k].state = 0;
         else todo.push_back({k, resume});
@@ -400,7 +400,7 @@ int runSweep(const SweepOptions& opt, const MpiSession& mpi) {
     for (size_t k = 0; k < cases.size(); ++k) {
         if (int(k % size_t(mpi.size)) != mpi.rank || results[k].state != 0) continue;
         CaseResult& res = results[k];
-        const Json mj = Json::parseFile(cases[k].dir + "/metrics.json");
+        const Json mj = readJsonFile(cases[k].dir + "/metrics.json");
         for (const auto& m : def.metrics) {
             std::string error;
             res.values.push_back(metricAt(mj, m.path, error));
@@ -478,7 +478,7 @@ int runSweep(const SweepOptions& opt, const MpiSession& mpi) {
                 per.push_back(c);
             }
         log["ran"] = per;
-        writeFileAtomic(opt.outDir + "/sweep_log.json", log.dump(2) + "\n");
+        writeFileAtomic(opt.outDir + "/sweep_log.json", dumpJson(log) + "\n");
     }
     if (exitCode == 130 || notRun > 0) {
         if (talk)

@@ -11,7 +11,7 @@
 #include <sstream>
 
 #include "sandbox/core/atomic_file.h"
-#include "sandbox/core/json_writer.h"
+#include "sandbox/core/json.h"
 
 namespace rasp {
 
@@ -145,8 +145,8 @@ std::vector<std::pair<std::string, double>> writeSweepReport(const SweepDef& def
             const SweepCaseOutcome& c = cases[k];
             csv << c.name << "," << c.point << "," << c.repeat << ","
                 << (cases[k].ok ? "ok" : "failed");
-            for (double v : design.values[size_t(c.point)]) csv << "," << Json(v).dump(0);
-            for (size_t m = 0; m < M; ++m) csv << "," << (cases[k].ok ? Json(cases[k].values[m]).dump(0) : "");
+            for (double v : design.values[size_t(c.point)]) csv << "," << Json(v).dump();
+            for (size_t m = 0; m < M; ++m) csv << "," << (cases[k].ok ? Json(cases[k].values[m]).dump() : "");
             csv << "\n";
         }
         writeFileAtomic(outDir + "/cases.csv", csv.str());
@@ -384,11 +384,11 @@ std::vector<std::pair<std::string, double>> writeSweepReport(const SweepDef& def
         md << "\n## Metric at the base point and levels\n\n| metric | base value (repeat 0) | base scatter over repeats (relative std) |\n|---|---|---|\n";
         for (size_t m = 0; m < M; ++m)
             md << "| " << def.metrics[m].name << " (`" << def.metrics[m].path << "`) | " << fmt(y[0][0][m], "%.4g") << " | "
-               << (rep["oat"]["base_relative_std_over_repeats"][m].isNull()
+               << (rep["oat"]["base_relative_std_over_repeats"][m].is_null()
                        ? std::string("n/a")
-                       : fmt(rep["oat"]["base_relative_std_over_repeats"][m].asDouble(), "%.3f"))
+                       : fmt(rep["oat"]["base_relative_std_over_repeats"][m].get<double>(), "%.3f"))
                << " |\n";
-        md << "\nRelative ranges R before normalisation (normaliser " << fmt(rep["oat"]["normaliser"].asDouble(), "%.4g")
+        md << "\nRelative ranges R before normalisation (normaliser " << fmt(rep["oat"]["normaliser"].get<double>(), "%.4g")
            << "): see `sensitivity.json` (oat.relative_range_mean).\n";
     } else if (def.method == SweepMethod::Morris) {
         md << "\n## Morris mu* and sigma (metric units per full parameter range)\n\n| parameter | metric | mu | mu* | sigma |\n|---|---|---|---|---|\n";
@@ -397,7 +397,7 @@ std::vector<std::pair<std::string, double>> writeSweepReport(const SweepDef& def
             for (size_t m = 0; m < M; ++m) {
                 auto cell = [&](const char* k) {
                     const Json& v = o[k][i][m];
-                    return v.isNull() ? std::string("n/a") : fmt(v.asDouble(), "%.4g");
+                    return v.is_null() ? std::string("n/a") : fmt(v.get<double>(), "%.4g");
                 };
                 md << "| " << def.parameters[i].name << " | " << def.metrics[m].name << " | " << cell("mu_mean") << " | "
                    << cell("mu_star_mean") << " | " << cell("sigma_mean") << " |\n";
@@ -409,20 +409,20 @@ std::vector<std::pair<std::string, double>> writeSweepReport(const SweepDef& def
             md << "| " << def.parameters[i].name << " |";
             for (size_t m = 0; m < M; ++m) {
                 const Json& v = rep["sobol"]["first_mean"][i][m];
-                md << " " << (v.isNull() ? std::string("n/a") : fmt(v.asDouble(), "%.2f")) << " |";
+                md << " " << (v.is_null() ? std::string("n/a") : fmt(v.get<double>(), "%.2f")) << " |";
             }
             md << "\n";
         }
     }
     if (failedJ.size() > 0) {
         md << "\n## Failed cases (left out of the indices)\n\n| case | exit code | last log line |\n|---|---|---|\n";
-        for (const auto& f : failedJ.asArray())
-            md << "| " << f["case"].asString() << " | " << f["exit_code"].asInt() << " | " << f["message"].asString() << " |\n";
+        for (const auto& f : failedJ)
+            md << "| " << f["case"].get<std::string>() << " | " << f["exit_code"].get<int64_t>() << " | " << f["message"].get<std::string>() << " |\n";
     }
     md << "\nPlots: `sensitivity_heatmap.png`" << (def.method == SweepMethod::Morris ? ", `sensitivity_morris.png`" : "")
        << ". Case values: `cases.csv`. Method and normalisation: docs/sensitivity.md.\n";
 
-    writeFileAtomic(outDir + "/sensitivity.json", rep.dump(2) + "\n");
+    writeFileAtomic(outDir + "/sensitivity.json", dumpJson(rep) + "\n");
     writeFileAtomic(outDir + "/sensitivity.md", md.str());
     std::vector<std::pair<std::string, double>> out;
     for (const auto& [s, i] : order) out.push_back({def.parameters[i].name, score[i]});

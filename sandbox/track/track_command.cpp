@@ -303,7 +303,7 @@ TrackResult runTracker(const TrackOptions& o) {
     writeFileAtomic(o.outDir + "/detections.csv", detCsv);
     writeFileAtomic(o.outDir + "/tracks.csv", tracksCsv(world));
     writeFileAtomic(o.outDir + "/metrics.json",
-                    trackMetricsJson(counted, frame, o.plane, "footage:" + o.input, o.fitFrames, o.bins, extra).dump(2) + "\n");
+                    dumpJson(trackMetricsJson(counted, frame, o.plane, "footage:" + o.input, o.fitFrames, o.bins, extra)) + "\n");
     writeFileAtomic(o.outDir + "/metrics.csv", trackMetricsCsv(counted, frame, o.plane));
     if (o.overlay) writeOverlay(src, tracks, o);
     if (!o.quiet)

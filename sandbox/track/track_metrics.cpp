@@ -155,7 +155,7 @@ Json trackMetricsJson(const std::vector<WorldTrack>& tracks, const FlowFrame& fr
     tr["plane"]["point"] = vec(plane.point);
     tr["plane"]["normal"] = vec(plane.normal);
     tr["velocity_fit_frames"] = int64_t(fitFrames);
-    for (const auto& [k, v] : extra.asObject()) tr[k] = v;
+    for (const auto& [k, v] : extra.items()) tr[k] = v;
     j["tracking"] = tr;
     return j;
 }

@@ -4,14 +4,17 @@
 #                          [--steps-scale F]   (F < 1: fewer steps, for trying the harness only)
 #                          [--reuse]   (after an interruption: reuse the complete run folders)
 #                          [--no-side-by-side]   (skip the two concurrent one-thread runs of ours per repeat)
+#                          [--suffix NAME]   (the report is bench/results/DATE/liggghts-report-NAME.md)
 # One command: installs LIGGGHTS (Debian package liggghts) and the other packages if missing, builds
 # build/sandbox if needed, makes the beds once (bench/make_beds.sh, cached in bench/cache/), then for each
-# scene and thread count runs ours, LIGGGHTS, ours, ... and writes out/bench/liggghts/report.md and .json.
+# scene and thread count runs ours, LIGGGHTS, ours, ... and writes the report to bench/results/DATE/
+# (DATE: the run's UTC date; liggghts-report.md, or -2, -3 ... if taken) and, with report.json (every
+# run), to out/bench/liggghts/.
 # With the beds cached the default took 17 min on the 2-core VM under load (the first time add ~15 min
 # for the beds); --dual-rasp adds the two Dual-Rasp runs (~4 min idle) and, once, the settling of their bed.
 set -euo pipefail
 cd "$(dirname "$0")/.."
-repeats=3 threads="1 2" scenes="a20k a40k b40k c10k c160k" dual="" scale=1 reuse="" sbs=""
+repeats=3 threads="1 2" scenes="a20k a40k b40k c10k c160k" dual="" scale=1 reuse="" sbs="" suffix=""
 while [ $# -gt 0 ]; do
   case $1 in
     --repeats) repeats=$2; shift 2 ;;
@@ -21,7 +24,8 @@ while [ $# -gt 0 ]; do
     --steps-scale) scale=$2; shift 2 ;;
     --reuse) reuse=--reuse; shift ;;
     --no-side-by-side) sbs=--no-side-by-side; shift ;;
-    -h|--help) sed -n '2,11p' "$0"; exit 0 ;;
+    --suffix) suffix=$2; shift 2 ;;
+    -h|--help) sed -n '2,14p' "$0"; exit 0 ;;
     *) echo "bench/liggghts.sh: unknown option '$1' (see --help)" >&2; exit 2 ;;
   esac
 done
@@ -44,4 +48,4 @@ for s in $scenes; do
 done
 [ ${#beds[@]} -eq 0 ] || bench/make_beds.sh "${beds[@]}"
 exec /usr/bin/python3 bench/liggghts/harness.py --repeats "$repeats" --threads "$threads" --scenes "$scenes" \
-  --steps-scale "$scale" $dual $reuse $sbs
+  --steps-scale "$scale" --suffix "$suffix" $dual $reuse $sbs

@@ -304,7 +304,9 @@ def main():
     ap.add_argument("--scenes", default="a20k a40k b40k c10k c160k")
     ap.add_argument("--steps-scale", type=float, default=1.0, help="development only: fewer steps")
     ap.add_argument("--dual-rasp", action="store_true")
-    ap.add_argument("--out", default="out/bench/liggghts")
+    ap.add_argument("--out", default="out/bench/liggghts", help="run folders, report.json and a copy of the report")
+    ap.add_argument("--suffix", default="", help="the report is bench/results/DATE/liggghts-report-SUFFIX.md "
+                    "(DATE: the run's start, UTC); without it liggghts-report.md, or -2, -3 ... if taken")
     ap.add_argument("--reuse", action="store_true", help="reuse complete run folders of an interrupted benchmark")
     ap.add_argument("--no-side-by-side", action="store_true", help="skip the two concurrent one-thread runs per repeat")
     o = ap.parse_args()
@@ -324,6 +326,7 @@ def main():
 
     uptimes = [open("/proc/loadavg").read().split()[:3]]
     t_start = time.time()
+    o.report_path = report_path(o.suffix, t_start)
     recs = []
     n0 = {}
     for s in scenes:
@@ -375,6 +378,21 @@ def main():
     write_report(o, out, scenes, threads, recs, dual, uptimes, t_start, final=True)
 
 
+def report_path(suffix, t_start):
+    """bench/results/DATE/liggghts-report[-SUFFIX].md, DATE the UTC date of the run's start. Without a
+    suffix, the first free name of liggghts-report.md, liggghts-report-2.md, ...: a second run of the
+    day does not overwrite the first one's report."""
+    if suffix and not re.fullmatch(r"[A-Za-z0-9._-]+", suffix):
+        sys.exit("[bench] --suffix '%s': letters, digits, '.', '_' and '-' only" % suffix)
+    d = os.path.join(ROOT, "bench", "results", time.strftime("%Y-%m-%d", time.gmtime(t_start)))
+    if suffix:
+        return os.path.join(d, "liggghts-report-%s.md" % suffix)
+    n = 1
+    while os.path.exists(os.path.join(d, "liggghts-report%s.md" % ("-%d" % n if n > 1 else ""))):
+        n += 1
+    return os.path.join(d, "liggghts-report%s.md" % ("-%d" % n if n > 1 else ""))
+
+
 def write_report(o, out, scenes, threads, recs, dual, uptimes, t_start, final=False):
     rows, checks = [], {}
     for s in scenes:
@@ -424,14 +442,16 @@ def write_report(o, out, scenes, threads, recs, dual, uptimes, t_start, final=Fa
     md = markdown(report, scenes)
     if o.reuse:
         md = md.replace("\n\nStep-loop", "\n\n(--reuse: run folders of an earlier, interrupted benchmark were reused; the load averages above are\nthose of this invocation, not of the reused runs.)\n\nStep-loop", 1)
-    for name, text in (("report.json", json.dumps(report, indent=2) + "\n"), ("report.md", md)):
-        p = os.path.join(out, name)
+    os.makedirs(os.path.dirname(o.report_path), exist_ok=True)
+    for p, text in ((os.path.join(out, "report.json"), json.dumps(report, indent=2) + "\n"),
+                    (os.path.join(out, "report.md"), md), (o.report_path, md)):
         with open(p + ".tmp", "w") as f:
             f.write(text)
         os.replace(p + ".tmp", p)
     if final:
         print(md)
-    log("wrote %s/report.md and report.json (%.0f s)" % (o.out, time.time() - t_start))
+    log("wrote %s (and %s/report.md, report.json) (%.0f s)" % (os.path.relpath(o.report_path, ROOT), o.out,
+                                                              time.time() - t_start))
 
 
 def cpu_name():

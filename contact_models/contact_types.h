@@ -7,7 +7,7 @@
 namespace rasp {
 
 /// Per material pair, derived once from the materials and the pair's interaction entry.
-/// Formulas: ../shared/reference/physics.md §1 (as in LIGGGHTS `hertz tangential history`).
+/// Formulas: docs/physics.md, "Hertz–Mindlin equations" (as in LIGGGHTS `hertz tangential history`).
 struct PairCoeffs {
     double eStar = 0;           ///< E* = 1/[(1−ν_i²)/E_i + (1−ν_j²)/E_j] [Pa]
     double gStar = 0;           ///< G* = 1/[2(2−ν_i)(1+ν_i)/E_i + 2(2−ν_j)(1+ν_j)/E_j] [Pa]

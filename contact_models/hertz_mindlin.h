@@ -1,6 +1,6 @@
 #pragma once
 // Hertz normal force with restitution-based damping, and Mindlin no-slip tangential spring with history
-// and a Coulomb limit. Equations: ../shared/reference/physics.md §1; Di Renzo & Di Maio (2004) for the
+// and a Coulomb limit. Equations: docs/physics.md, "Hertz–Mindlin equations"; Di Renzo & Di Maio (2004) for the
 // Mindlin no-slip stiffness; Tsuji et al. (1992) form of the damping with the sqrt(5/6) factor used by
 // LIGGGHTS.
 //
@@ -8,7 +8,7 @@
 // tension, and an attractive dashpot force would make Coulomb friction act on more than the normal
 // impulse. The damping coefficient β is fitted so that this clamped law rebounds with the input e at
 // every impact speed (restitution_calibration.h); the standard β = ln e / sqrt(ln² e + π²) would give
-// 0.65 → 0.6745 (physics.md §6). Verified by tests/test_chung_ooi.cpp (Chung & Ooi 2011 test 3).
+// 0.65 → 0.6745 (docs/physics.md, "Restitution"). Verified by tests/test_chung_ooi.cpp (Chung & Ooi 2011 test 3).
 #include <algorithm>
 #include <cmath>
 
@@ -16,7 +16,7 @@
 
 namespace rasp::hertz_mindlin {
 
-/// Stiffness and damping of one contact at its current overlap (physics.md §1).
+/// Stiffness and damping of one contact at its current overlap (docs/physics.md, "Hertz–Mindlin equations").
 struct Stiffness {
     double kn;      ///< k_n = 4/3 E* sqrt(R* δ) [N/m] (secant: F = k_n δ)
     double st;      ///< S_t = k_t = 8 G* sqrt(R* δ) [N/m]

@@ -1,7 +1,7 @@
 #pragma once
 // Damping that reproduces the input restitution when the normal force may not pull.
 //
-// With γ_n = −2 sqrt(5/6) β sqrt(S_n m*), β = ln e / sqrt(ln² e + π²) (physics.md §1) the rebound
+// With γ_n = −2 sqrt(5/6) β sqrt(S_n m*), β = ln e / sqrt(ln² e + π²) (docs/physics.md, "Restitution") the rebound
 // speed ratio equals e only if the normal force is allowed to turn attractive just before separation.
 // An attractive normal force is an artefact of the dashpot (non-cohesive grains cannot pull), and it
 // breaks Coulomb friction: the tangential impulse μ∫|F_n|dt exceeds μ times the normal impulse

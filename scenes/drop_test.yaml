@@ -8,7 +8,7 @@ time:
   dt: 1.0e-6          # Hertz contact time at 1 m/s is 6.7e-5 s: 67 steps per contact
   duration: 0.13      # 0.101 s of fall, the bounce, and part of the next flight
 materials:
-  zirconia: {youngs_modulus: 5.0e7, poisson_ratio: 0.3, density: 6000}   # E lowered as DEM practice (physics.md §5)
+  zirconia: {youngs_modulus: 5.0e7, poisson_ratio: 0.3, density: 6000}   # E lowered as DEM practice (docs/physics.md)
   al6061: {youngs_modulus: 6.89e10, poisson_ratio: 0.33, density: 2700}  # Al 6061-T6 datasheet
 interactions:
   - pair: [zirconia, zirconia]

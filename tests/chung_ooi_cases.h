@@ -1,6 +1,6 @@
 #pragma once
 // The Chung & Ooi (2011) benchmark cases shared by test_chung_ooi.cpp (the test grids) and
-// test_chung_ooi_scenes.cpp (the shipped scene files in scenes/chung_ooi/): materials of physics.md §3
+// test_chung_ooi_scenes.cpp (scenes/chung_ooi/): materials of docs/physics.md, "Chung & Ooi benchmark data"
 // and the scene builders for a sphere hitting a plane and for two equal spheres hitting head-on.
 #include "tests/physics_harness.h"
 
@@ -10,7 +10,7 @@ constexpr double kRigidFactor = 1e4;  // E_wall / E_sphere for a "rigid" plane
 
 inline MaterialSpec rigidWallFor(const MaterialSpec& m) { return {"rigid_wall", kRigidFactor * m.E, m.nu, m.rho}; }
 
-// Chung & Ooi (2011) Table / physics.md §3 materials.
+// Materials of Chung & Ooi (2011): docs/physics.md, "Chung & Ooi benchmark data".
 const MaterialSpec kGlass{"glass", 4.8e10, 0.20, 2800};
 const MaterialSpec kLimestone{"limestone", 2.0e10, 0.25, 2500};
 const MaterialSpec kAlAlloy{"al_alloy", 7.0e10, 0.30, 2699};

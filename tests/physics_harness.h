@@ -2,7 +2,7 @@
 // Helpers for the physics verification tests (test_chung_ooi.cpp, test_rolling_energy.cpp):
 //  - SceneSpec builds a scene as YAML text in memory and parses it with parseSceneString, so every test
 //    goes through the same parser and validation (time-step check included) as a user's scene file;
-//  - closed-form reference quantities (E*, G*, Hertz impact) computed here from the physics.md §1/§3
+//  - closed-form reference quantities (E*, G*, Hertz impact) computed here from the docs/physics.md
 //    formulas, independently of the engine's own pair table;
 //  - runImpact() steps a Simulation through one contact and records overlap, force and contact times.
 // Environment: RASP_TEST_VERBOSE=1 prints the measured numbers; RASP_TEST_QUICK=1 lets long tests run a
@@ -130,7 +130,7 @@ struct SceneSpec {
     Scene scene() const { return parseSceneString(yaml(), "tests/virtual.yaml"); }
 };
 
-// ---- closed-form reference quantities (physics.md §1, §3) ---------------------------------------------
+// ---- closed-form reference quantities (docs/physics.md: Hertz–Mindlin, Chung & Ooi) --------------------
 
 inline double sphereMass(double rho, double r) { return rho * 4.0 / 3.0 * kPi * r * r * r; }
 

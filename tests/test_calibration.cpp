@@ -49,7 +49,7 @@ TEST_CASE("inclined plane measures the particle-tool friction mu_pt = 0.154 with
           doctest::skip(quickMode())) {
     // Riccobono et al., section 5.2: μ_pt = tan θ at incipient motion of a plate with three glued
     // particles, measured 0.154 ± 0.003. Reference for the virtual experiment: Coulomb's law, a rigid
-    // block on a plane slides when tan θ = μ (physics.md §6: LIGGGHTS 8.75° holds, 9° slides).
+    // block on a plane slides when tan θ = μ (docs/physics.md, "LIGGGHTS on this machine type": 8.75° holds, 9° slides).
     // Skipped in the sanitizer run (1.4 million steps).
     const rasp::Json s = runAndReadSummary("scenes/inclined_plane.yaml", "build/test_out/inclined_plane");
     const rasp::Json& e = s["experiment"];

@@ -1,7 +1,7 @@
 // Chung & Ooi (2011) benchmark tests for DEM codes (Granular Matter 13:643–656), run through the public
 // scene format. Every expected value is computed here from closed-form theory (Hertz theory, Johnson
 // 1985; rigid-body impulse theory with Coulomb friction) — never from the engine — and each test states
-// its tolerance. Material data and set-ups: ../shared/reference/physics.md §3.
+// its tolerance. Material data and set-ups: docs/physics.md, "Chung & Ooi benchmark data".
 //
 // Conventions used throughout: the plane is z = 0 with outward normal +z; a sphere arrives with velocity
 // (v_t, 0, −v_n); θ is the incidence angle measured from the normal, tan θ = v_t / v_n. A spin ω_y > 0 is
@@ -88,7 +88,7 @@ PairImpact impactOfPair(const MaterialSpec& m, double e, double mu, double R, do
 TEST_CASE("Chung-Ooi test 1: two-sphere elastic impact gives Hertz max overlap, max force and duration within 1%") {
     struct Case {
         MaterialSpec m;
-        double deltaRef, forceRef, durationRef;  // physics.md §3, computed
+        double deltaRef, forceRef, durationRef;  // docs/physics.md, "Chung & Ooi benchmark data", computed
     };
     const Case cases[] = {{kGlass, 274.1e-6, 10.70e3, 40.3e-6}, {kLimestone, 368.3e-6, 7.11e3, 54.2e-6}};
     const double R = 0.01, vEach = 10.0;
@@ -114,7 +114,7 @@ TEST_CASE("Chung-Ooi test 1: two-sphere elastic impact gives Hertz max overlap, 
 TEST_CASE("Chung-Ooi test 2: sphere on rigid plane elastic impact gives Hertz max overlap, max force and duration within 1%") {
     struct Case {
         MaterialSpec m;
-        double deltaRef, forceRef, durationRef;  // physics.md §3, computed
+        double deltaRef, forceRef, durationRef;  // docs/physics.md, "Chung & Ooi benchmark data", computed
     };
     const Case cases[] = {{kAlAlloy, 49.7e-6, 11.37e3, 732e-6}, {kMgAlloy, 52.1e-6, 7.23e3, 767e-6}};
     const double R = 0.1, V = 0.2;
@@ -170,7 +170,7 @@ TEST_CASE("Chung-Ooi test 3: measured restitution equals input e within 0.5% at 
 // threshold (5°…30°, sticking regime, where tangential compliance matters) the qualitative claims: the
 // tangential impulse never exceeds the Coulomb value μP, so |ω'| is at most the sliding-limit formula and
 // e_t at least its value (0.1 % slack); and |ω'| grows with θ there (rigid-body sticking: ω' = 5 v_t/(7R)).
-// Finite overlap: the engine's torque lever arm is c = R − δ/2 (physics.md §1), so ω' is the rigid-body
+// Finite overlap: the lever arm is c = R − δ/2 (docs/physics.md, "Hertz–Mindlin equations"): ω' is the rigid-body
 // value times (1 − κ δ_max/(2R)), κ = 0.8176 the force-weighted mean overlap of a Hertz impact
 // (physics_harness.h), δ_max from Hertz theory at v_n: −0.23 % at 35°. The contact-point rebound angle, a
 // small difference v_t' − Rω' just above θ*, amplifies that to 1.7 % at 35°, so the reference for ω' and
@@ -232,7 +232,7 @@ TEST_CASE("Chung-Ooi test 4: oblique impacts above tan(theta) = 3.5 mu (1+e) mat
 // must exist (J < 0.99); J ≤ 1 (Coulomb, 0.1 % slack) everywhere and J non-decreasing in v_t.
 // (Tangential compliance lets the slip persist somewhat below v_t* — the spring limit μF_n/k_t ∝ δ shrinks
 // during restitution — so the regime just below v_t* is not asserted.)
-// Finite overlap: the engine's torque lever arm is c = R − δ/2 (physics.md §1), so ω' falls short of the
+// Finite overlap: the lever arm is c = R − δ/2 (docs/physics.md, "Hertz–Mindlin equations"), so ω' falls short of the
 // rigid-body value by κ δ_max/(2R), κ = 0.8176 (Hertz force-weighted mean overlap, physics_harness.h):
 // 0.26 % for steel, 1.09 % for the soft polyethylene sphere (δ_max/R = 2.7 %). The reference for ω'
 // carries this analytic correction (δ_max from Hertz theory at v_n).

@@ -1,12 +1,12 @@
 // The shipped Chung & Ooi (2011) benchmark scenes (Granular Matter 13:643–656; set-ups and materials
-// ../shared/reference/physics.md §3), scenes/chung_ooi/*.yaml: one representative case of each of tests
+// in docs/physics.md, "Chung & Ooi benchmark data"), scenes/chung_ooi/*.yaml: one case of each of tests
 // 1–7 of tests/test_chung_ooi.cpp, as a file a user runs with `build/sandbox run`.
 //  - "reproduce their benchmark": each file is loaded with loadScene, one contact is run with runImpact
 //    (stopped at the file's own duration, so the duration must cover the contact), and the measured
 //    quantity is checked against the closed-form reference at the tolerance of the matching test in
 //    test_chung_ooi.cpp. The references come from Hertz theory (Johnson 1985, §11.4) and rigid-body
 //    impulse theory with Coulomb friction (Maw, Barber & Fawcett 1976; Wu, Thornton & Li 2003), computed
-//    here from the physics.md §3 data — never from the engine or from the file.
+//    here from the data of docs/physics.md, "Chung & Ooi benchmark data" — never from the engine or the file.
 //  - "parse to the scenes the harness builds": each file gives the same Scene as the SceneSpec that
 //    test_chung_ooi.cpp's impactOnPlane / impactOfPair build for that case, so the files cannot drift
 //    from the tests. Derived numbers (dt = t_c / steps, the start position 3 v dt from contact, the 45°
@@ -191,7 +191,7 @@ TEST_CASE("shipped Chung & Ooi scene files reproduce their benchmark") {
     // Barber & Fawcett 1976; Wu, Thornton & Li 2003). At 45°, tan θ = 1 ≥ 3.5 μ(1+e) = 0.638: sliding
     // throughout, e_t = 1 − μ(1+e) cot θ, ω' = (5/2) μ(1+e) v cos θ / R (rolling sense, +y here),
     // contact-point rebound tan θ'_c = (tan θ − 3.5 μ(1+e))/e, centre tan θ' = (tan θ − μ(1+e))/e.
-    // Finite overlap: the engine's torque lever is c = R − δ/2 (physics.md §1), so ω' is the rigid-body
+    // Finite overlap: the lever is c = R − δ/2 (docs/physics.md, "Hertz–Mindlin equations"), so ω' is the rigid-body
     // value times (1 − κ δ_max/(2R)), κ = kHertzMeanOverlapFraction = 0.8176 (the force-weighted mean
     // overlap of a Hertz impact), δ_max from Hertz theory at v_n; the references for ω' and the
     // contact-point angle carry that correction, ω' is also checked against the rigid-body value and the

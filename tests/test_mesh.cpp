@@ -759,7 +759,7 @@ TEST_CASE("mesh collider: empty mesh, invalid mesh, degenerate inputs") {
 }
 
 TEST_CASE("Bullet: double-precision self-check and scale settings") {
-    // Reference: exact AABB of a sphere (stack.md: a float/double mix-up returns 0.0 or 1.0).
+    // Reference: exact AABB of a sphere (a float/double mix-up gives 0.0 or 1.0: docs/physics.md, "CMake").
     std::string why;
     CHECK(bulletPrecisionSelfCheck(&why));
     CHECK(why.empty());

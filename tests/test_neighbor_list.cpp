@@ -123,7 +123,7 @@ TEST_CASE("a rebuild carries the history of touching pairs over and marks every 
 
 TEST_CASE("a contact that opens on a listed entry starts from zero history, whatever the entry held") {
     // Reference: Mindlin's tangential spring and the EPSD2 rolling spring start unstretched at first
-    // touch (physics.md §1; Ai et al. 2011): with no relative motion, one step leaves both springs at
+    // touch (docs/physics.md, "Hertz–Mindlin equations"; Ai et al. 2011): with no relative motion a step leaves both at
     // exactly zero and the force purely normal. The entry holds a stale history, as after a contact that
     // closed, or a rebuild (which copies history only for touching entries).
     using namespace rasp;

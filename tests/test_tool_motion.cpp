@@ -45,7 +45,7 @@ TEST_CASE("tool pose follows rpm and plunge velocity, stops at the travel limit,
         const rasp::Vec3 vFd = (xa - xb) / (2 * h);
         const rasp::Vec3 v = p.surfaceVelocity(p.rotation * local + p.origin);
         CHECK((v - vFd).norm() <= 1e-6 * v.norm());
-        CHECK(v.norm() == doctest::Approx(w * 0.02).epsilon(1e-3));  // tip speed 4.19 m/s (physics.md §5)
+        CHECK(v.norm() == doctest::Approx(w * 0.02).epsilon(1e-3));  // tip speed 4.19 m/s (docs/physics.md)
     }
     // After 5 s the plunge has reached 10 mm and stops; the rotation goes on.
     const rasp::ToolPose late = rasp::toolPoseAt(tool, 7.0);

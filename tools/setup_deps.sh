@@ -14,6 +14,6 @@ fi
 echo "[setup] installing: ${missing[*]}" >&2
 SUDO=""
 if [ "$(id -u)" -ne 0 ]; then SUDO="sudo"; fi
-# Another process may hold the dpkg lock (../shared/reference/stack.md): wait for it.
+# Another process may hold the dpkg lock (docs/physics.md, "The software stack"): wait for it.
 $SUDO apt-get -o DPkg::Lock::Timeout=600 update -qq
 DEBIAN_FRONTEND=noninteractive $SUDO apt-get -o DPkg::Lock::Timeout=600 install -y -qq --no-install-recommends "${missing[@]}"

@@ -179,7 +179,7 @@ void pairRows(const PairArrays& arrays, int lo, int hi, std::vector<CrossTerm>& 
             g.overlap = rsum - dist;
             g.rEff = ri * rj / rsum;
             g.mEff = 1.0 / (a.invEffMass + b.invEffMass);
-            g.leverI = ri - 0.5 * g.overlap;  // c = r − δ/2 (physics.md §1)
+            g.leverI = ri - 0.5 * g.overlap;  // c = r − δ/2 (docs/physics.md, "Hertz–Mindlin equations")
             g.leverJ = rj - 0.5 * g.overlap;
             g.vRel = a.v - b.v - (g.leverI * a.omega + g.leverJ * b.omega).cross(g.normal);
             g.omegaRel = a.omega - b.omega;
@@ -265,7 +265,7 @@ template <class Model>
     g.leverI = ri - 0.5 * h.overlap;
     g.leverJ = 0;
     // The tool's side of the contact is its surface point (a rigid tool does not deform); the sphere's
-    // material point is at its lever arm r − δ/2 (physics.md §1).
+    // material point is at its lever arm r − δ/2 (docs/physics.md, "Hertz–Mindlin equations").
     c.point = h.point;
     g.vRel = w.v[i] - g.leverI * w.omega[i].cross(g.normal) - tool.pose.surfaceVelocity(c.point);
     g.omegaRel = w.omega[i] - tool.pose.omega;

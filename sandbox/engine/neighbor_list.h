@@ -7,7 +7,7 @@
 // (bench/neighbor_bench.cpp, 2026-12-18). It matters for scenes with fast particles: the cutter scene
 // rebuilds about every second step.
 //
-// Why not Bullet's broadphase for particle pairs: measured on this machine (../shared/reference/stack.md)
+// Why not Bullet's broadphase for particle pairs: measured on this machine (docs/physics.md, "The software stack")
 // btDbvtBroadphase with a near callback costs ≈ 8.4 ms per step for 40 000 spheres, which alone exceeds
 // the whole step budget of the performance target (4.4e6 particle-steps/s → 9 ms per step for everything).
 // A skin list is rebuilt only when some particle moved more than skin/2, so a settled bed pays for the

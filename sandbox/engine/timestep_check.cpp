@@ -16,7 +16,7 @@ TimeStepLimits computeTimeStepLimits(const Scene& s, const World& w) {
     std::vector<double> rMin(w.nMaterials, 1e300);
     for (size_t i = 0; i < n; ++i) rMin[w.material[i]] = std::min(rMin[w.material[i]], w.radius[i]);
 
-    // Rayleigh time Δt_R = π R sqrt(ρ/G) / (0.1631 ν + 0.8766) (physics.md §1; Li et al. 2005).
+    // Rayleigh time Δt_R = π R sqrt(ρ/G) / (0.1631 ν + 0.8766) (docs/physics.md, "Time-step limits"; Li et al. 2005).
     lim.rayleigh = 1e300;
     for (int m = 0; m < w.nMaterials; ++m) {
         if (rMin[m] >= 1e300) continue;

@@ -6,7 +6,7 @@
 
 namespace rasp {
 
-/// The limits that bound dt for this world (physics.md §1).
+/// The limits that bound dt for this world (docs/physics.md, "Time-step limits").
 struct TimeStepLimits {
     double rayleigh = 0;      ///< smallest Rayleigh time Δt_R [s]
     double hertz = 0;         ///< smallest Hertz contact time t_c at the impact speed [s]

@@ -22,7 +22,7 @@ double World::maxRadius() const {
 
 PairCoeffs makePairCoeffs(const MaterialDef& a, const MaterialDef& b, const PairDef& p) {
     PairCoeffs c;
-    // physics.md §1
+    // docs/physics.md, "Hertz–Mindlin equations"
     c.eStar = 1.0 / ((1 - a.poissonRatio * a.poissonRatio) / a.youngsModulus +
                      (1 - b.poissonRatio * b.poissonRatio) / b.youngsModulus);
     c.gStar = 1.0 / (2 * (2 - a.poissonRatio) * (1 + a.poissonRatio) / a.youngsModulus +

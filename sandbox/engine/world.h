@@ -93,7 +93,7 @@ struct StepArrays {
     const int32_t* clump;
 };
 
-/// Derived pair coefficients from two materials and the pair's interaction entry (physics.md §1).
+/// Pair coefficients from two materials and their interaction entry (docs/physics.md, "Hertz–Mindlin equations").
 PairCoeffs makePairCoeffs(const MaterialDef& a, const MaterialDef& b, const PairDef& p);
 
 }  // namespace rasp

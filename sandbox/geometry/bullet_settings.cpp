@@ -11,7 +11,7 @@
 #include <sstream>
 #include <stdexcept>
 
-// Our geometry is double precision; float Bullet would quantise 1 µm overlaps (stack.md, "Precision").
+// Our geometry is double precision; float Bullet would quantise 1 µm overlaps (docs/physics.md, "Precision").
 static_assert(sizeof(btScalar) == 8, "Bullet must be built and included with BT_USE_DOUBLE_PRECISION (bullet-float64)");
 
 namespace rasp {
@@ -27,7 +27,7 @@ void configureBulletForScale(double lengthScale) {
     // gContactBreakingThreshold (default 0.02 m): Bullet pads every collision object's broadphase AABB
     // by it (btCollisionWorld::updateSingleAabb) and keeps manifold points alive up to that separation.
     // Sized for metre objects it is 20 radii for a 1 mm sphere: every sphere's box overlaps hundreds of
-    // others (stack.md: 1000 mm-spheres gave all 500 500 pairs). A tenth of a radius keeps the padding
+    // others (docs/physics.md, "The software stack"). A tenth of a radius keeps the padding
     // a small fraction of the particle.
     gContactBreakingThreshold = btScalar(len);
     // gDbvtMargin (default 0.05 m): btDbvtBroadphase fattens each leaf box by it so that small motions

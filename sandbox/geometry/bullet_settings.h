@@ -31,7 +31,7 @@ void setBulletScaleSettings(const BulletScaleSettings& s);
 double bulletShapeMargin();
 
 /// Builds a btSphereShape of radius 0.5e-3 at (1, 2, 3) and checks its AABB to 1e-12 m. A float/double
-/// mix-up between headers and libraries links silently and returns garbage (../shared/reference/stack.md);
+/// mix-up between headers and libraries links silently and returns garbage (docs/physics.md, "The software stack");
 /// this catches it. On failure returns false and, if `why` is given, explains.
 bool bulletPrecisionSelfCheck(std::string* why = nullptr);
 

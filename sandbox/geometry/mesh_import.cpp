@@ -56,7 +56,7 @@ TriMesh importMesh(const std::string& path, double scale) {
     }
     Assimp::Importer importer;
     // DropNormals: STL carries per-face normals, which would otherwise stop JoinIdenticalVertices from
-    // merging the corners of neighbouring faces (../shared/reference/stack.md).
+    // merging the corners of neighbouring faces (docs/physics.md, "The software stack").
     // Read without post-processing first: JoinIdenticalVertices silently merges a NaN vertex into
     // another one, so non-finite coordinates must be caught on the raw data.
     const aiScene* raw = importer.ReadFile(path, 0);

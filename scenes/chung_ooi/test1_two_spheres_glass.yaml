@@ -1,4 +1,5 @@
-# Chung & Ooi (2011) benchmark test 1 (Granular Matter 13:643-656; physics.md §3): elastic normal impact
+# Chung & Ooi (2011) benchmark test 1 (Granular Matter 13:643-656;
+# docs/physics.md, "Chung & Ooi benchmark data"): elastic normal impact
 # of two identical spheres. Case: glass (E 4.8e10 Pa, nu 0.20, rho 2800 kg/m³), R = 0.01 m, each sphere
 # at 10 m/s towards the other, e = 1, mu = 0, no gravity (the test's other material, limestone, is not
 # shipped).

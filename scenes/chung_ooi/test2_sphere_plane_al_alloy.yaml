@@ -1,4 +1,5 @@
-# Chung & Ooi (2011) benchmark test 2 (Granular Matter 13:643-656; physics.md §3): elastic normal impact
+# Chung & Ooi (2011) benchmark test 2 (Granular Matter 13:643-656;
+# docs/physics.md, "Chung & Ooi benchmark data"): elastic normal impact
 # of a sphere on a rigid plane. Case: Al alloy sphere (E 7.0e10 Pa, nu 0.30, rho 2699 kg/m³), R = 0.1 m,
 # 0.2 m/s onto the plane z = 0, e = 1, mu = 0, no gravity (the test's other material, Mg alloy, is not
 # shipped). "Rigid" plane: a wall material with E = 1e4 E_sphere (same nu, rho), so E* is within 1e-4 of

@@ -1,4 +1,5 @@
-# Chung & Ooi (2011) benchmark test 3 (Granular Matter 13:643-656; physics.md §3): normal impact with
+# Chung & Ooi (2011) benchmark test 3 (Granular Matter 13:643-656;
+# docs/physics.md, "Chung & Ooi benchmark data"): normal impact with
 # damping on a rigid plane. Case: Al oxide sphere (E 3.8e11 Pa, nu 0.23, rho 4000 kg/m³), R = 2.5 mm,
 # 3.9 m/s onto the plane z = 0, e = 0.6, mu = 0, no gravity (the test's other inputs, e = 0.2/0.4/0.8/1.0,
 # 0.5 m/s and cast iron, are not shipped). "Rigid" plane: E_wall = 1e4 E_sphere (same nu, rho).

@@ -1,4 +1,5 @@
-# Chung & Ooi (2011) benchmark test 4 (Granular Matter 13:643-656; physics.md §3; after Kharaz, Gorham &
+# Chung & Ooi (2011) benchmark test 4 (Granular Matter 13:643-656;
+# docs/physics.md, "Chung & Ooi benchmark data"; after Kharaz, Gorham &
 # Salman 2001): oblique impact at fixed speed. Case: Al oxide sphere (E 3.8e11 Pa, nu 0.23, rho 4000
 # kg/m³), R = 2.5 mm, |v| = 3.9 m/s at theta = 45° from the normal onto an Al alloy plane with its real
 # properties (E 7.0e10 Pa, nu 0.33, rho 2700 kg/m³: not a rigid wall), e = 0.98, mu = 0.092, no gravity
@@ -13,7 +14,7 @@
 #            sense here; physics.md writes it with a minus sign in its convention)
 #   contact-point rebound angle atan((tan theta - 3.5 mu (1+e))/e) = 20.296°
 #   centre-of-mass rebound angle atan((tan theta - mu (1+e))/e)    = 39.846°
-# Finite overlap: the engine's torque lever is c = R - delta/2 (physics.md §1), so omega' is the rigid-body
+# Finite overlap: the lever is c = R - delta/2 (docs/physics.md, "Hertz–Mindlin equations"): omega' is the rigid-body
 # value times (1 - kappa delta_max/(2R)) = 0.99793, kappa = 0.8176 (force-weighted mean overlap of a Hertz
 # impact, tests/physics_harness.h kHertzMeanOverlapFraction), delta_max = 12.64 µm (Hertz at v_n): omega'
 # = 501.31 rad/s, contact-point rebound angle 20.345°. tests/test_chung_ooi_scenes.cpp checks these within

@@ -1,4 +1,5 @@
-# Chung & Ooi (2011) benchmark test 5 (Granular Matter 13:643-656; physics.md §3): oblique impact at fixed
+# Chung & Ooi (2011) benchmark test 5 (Granular Matter 13:643-656;
+# docs/physics.md, "Chung & Ooi benchmark data"): oblique impact at fixed
 # normal speed, varying tangential speed. Case: steel sphere (E 2.08e11 Pa, nu 0.30, rho 7850 kg/m³),
 # R = 1e-5 m, v_n = 5 m/s, v_t = 14 m/s onto a rigid plane z = 0, e = 1, mu = 0.3, no gravity (the test's
 # other v_t, 0.1...21 m/s, and polyethylene are not shipped). "Rigid" plane: E_wall = 1e4 E_sphere.

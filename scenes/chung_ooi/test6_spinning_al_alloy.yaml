@@ -1,4 +1,5 @@
-# Chung & Ooi (2011) benchmark test 6 (Granular Matter 13:643-656; physics.md §3): sphere on a plane at
+# Chung & Ooi (2011) benchmark test 6 (Granular Matter 13:643-656;
+# docs/physics.md, "Chung & Ooi benchmark data"): sphere on a plane at
 # fixed normal speed, varying spin. Case: Al alloy sphere (E 7.0e10 Pa, nu 0.30, rho 2699 kg/m³), R = 0.1 m,
 # v_n = 0.2 m/s, no tangential velocity, spin omega0 = 10 rad/s about +y, onto a rigid plane z = 0, e = 0.5,
 # mu = 0.4, no gravity (the test's other spins, 0.175...21 rad/s, and nylon are not shipped). "Rigid"

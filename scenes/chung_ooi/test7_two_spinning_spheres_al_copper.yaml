@@ -1,4 +1,5 @@
-# Chung & Ooi (2011) benchmark test 7 (Granular Matter 13:643-656; physics.md §3): two identical spheres,
+# Chung & Ooi (2011) benchmark test 7 (Granular Matter 13:643-656;
+# docs/physics.md, "Chung & Ooi benchmark data"): two identical spheres,
 # head on, both spinning. The test is run for two materials, Al alloy and copper, each as a pair of equal
 # spheres of that material (the file name lists both; there is no Al-copper pair in the test). Case
 # shipped: the Al alloy pair (E 7.0e10 Pa, nu 0.30, rho 2699 kg/m³), R = 0.1 m, +/-0.2 m/s along z, both

@@ -40,8 +40,8 @@ add_compile_options(-Wall -Wextra)
 
 # The force loops (sandbox/engine/contact_model_registry.cpp instantiates sandbox/engine/force_loop.h)
 # without errno for square roots (GCC otherwise tests every argument and keeps a call to the library's sqrt on a cold
-# path) and, when the build machine has them, with AVX2 and FMA (x86-64-v3): the 40k bed on one thread,
-# alternated runs, 5.11 -> 5.24 M particle-steps/s (docs/performance.md). The binary then needs such a
+# path) and, when the build machine has them, with AVX2 and FMA (x86-64-v3): fewer instructions and a
+# faster pair loop (docs/performance.md, "Design decisions"). The binary then needs such a
 # machine; it is built where it runs (README). Fused multiply-adds change round-off, not the equations,
 # and a given build is still bit-for-bit repeatable for any thread count.
 include(CheckCXXSourceRuns)

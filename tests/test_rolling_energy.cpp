@@ -166,7 +166,7 @@ TEST_CASE("Energy: elastic frictionless gas of 1000 spheres in a box conserves k
 // rolling resistance, 250 steps (150 with RASP_TEST_QUICK=1). The particle count is above kParallelMin
 // (2048, sandbox/core/types.h): smaller scenes run every loop on one thread, which would make the thread-count
 // comparison vacuous. The run is kept short because on an oversubscribed machine every OpenMP barrier of
-// the 2-thread run can wait for a time slice (seen: 40 ms per step at load 5 on 2 cores; running the
+// the 2-thread run can wait for a time slice (docs/performance.md, "Known limits"; running the
 // tests with OMP_WAIT_POLICY=passive helps). Reference: the design claim itself; tolerance:
 // memcmp-identical x, v, ω arrays (run with 1 thread twice, then with 2 threads).
 TEST_CASE("Determinism: 2500-sphere frictional box gives bit-identical state on repeat and with 1 and 2 threads") {

@@ -26,7 +26,7 @@ BEDS = os.path.join(ROOT, "bench", "liggghts", "beds.py")
 DT = 5.0e-6
 
 # name: (description, our scene, bed csv, half tray x, half tray y, steps, kind)
-# steps: 24 M particle-steps per run on the beds (a 5 s step loop at 4.8 M particle-steps/s; use
+# steps: 24 M particle-steps per run on the beds (docs/performance.md, "The LIGGGHTS scenes"; use
 # --steps-scale 2 on an idle machine, where two threads run faster); (b) costs about 3x more per
 # particle-step in both codes (the turning meshes), so 300 steps (1.5 ms, a twentieth of a turn).
 SCENES = {
@@ -97,8 +97,8 @@ def bed_box(hx, hy, kind):
 
 def pinned_core(threads, rep):
     """The core a run is pinned to, or None. One-thread runs go to one core, the same for both codes of a repeat (taskset), alternating cores
-    0 and 1 over the repeats: the two vCPUs of this VM do not run at the same speed (2026-12-21, the
-    40k bed pinned, alternated: 7.9-8.1 M particle-steps/s on core 0, 8.5-9.0 M on core 1), and an
+    0 and 1 over the repeats: the two vCPUs of this VM do not run at the same speed (docs/performance.md,
+    "How the figures are computed"), and an
     unpinned run lands on either, so a pair could compare one code on the fast core with the other on
     the slow one. Two threads/ranks use both cores, each code as it places them by default (OpenMP
     threads unbound; Open MPI binds its two ranks to one core each)."""
@@ -335,8 +335,8 @@ def main():
         subprocess.check_call([PY, BEDS, "data", os.path.join(ROOT, bed), data, "--box", *map(str, bed_box(hx, hy, kind))])
         n0[s] = sum(1 for _ in open(os.path.join(ROOT, bed))) - 1
         if s == scenes[0] and not o.reuse:
-            # One unrecorded run of each code first: the first runs after an idle spell came out up to 25 %
-            # slower than the next ones (a20k, 2026-12-18: 6.35 and 6.98, then 8.42 M), for either code.
+            # One unrecorded run of each code first: the first runs after an idle spell came out slower
+            # than the next ones, for either code (docs/performance.md, "How the figures are computed").
             log("%s  warm-up, not recorded: ours, then LIGGGHTS, one thread/rank" % s)
             ours(s, 1, "warmup", out, zc)
             liggghts(s, 1, "warmup", out, zc, n0[s])

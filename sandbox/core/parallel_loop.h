@@ -2,19 +2,19 @@
 // Loops over particles that run on OpenMP threads only when there are enough particles to pay for it.
 //
 // Why not `#pragma omp parallel for if (n >= kParallelMin)`: a serialised region still enters libgomp,
-// and its team barrier costs futex system calls — ≈ 8 µs per step for a one-particle scene (measured
-// with strace on the drop simulator of `sandbox diagnose`: 12 000 futex calls per second with
-// OMP_NUM_THREADS=1, five regions per step). Below kParallelMin these helpers are plain loops. Both
+// and its team barrier costs futex system calls, even with OMP_NUM_THREADS=1 (strace on the
+// one-particle drop simulator of `sandbox diagnose`: docs/performance.md, "Design decisions").
+// Below kParallelMin these helpers are plain loops. Both
 // paths visit every i once with the same arithmetic, so results do not depend on which one ran.
 //
 // Ownership: every per-particle loop of a step (integration, pair forces, tool forces, gravity) gives
 // thread t the same contiguous share [ownedBegin(n, t, T), ownedBegin(n, t + 1, T)), so a particle's
 // state is written and read by one thread only (except at the share boundaries). Why: the two vCPUs of
-// this machine type exchange a cache line in ≈ 225 ns (a ping-pong of one line between two pinned
-// threads: 450 ns per round trip, measured 2026-12-17; ≈ 50–80 ns is typical within one core complex),
+// this machine type exchange a cache line several times slower than cores within one core complex do
+// (a ping-pong of one line between two pinned threads: docs/performance.md, "Design decisions"),
 // so a loop that hands a particle to another thread than the previous loop did (`schedule(dynamic)`, or
-// splits at different indices) pays that for every cache line of it. Two threads of the 40k bed ran at
-// 1.1× one thread with dynamic rows, while two independent one-thread processes each kept their speed.
+// splits at different indices) pays that for every cache line of it. Two threads of the 40k bed were
+// barely faster than one with dynamic rows, while two independent one-thread processes each kept their speed.
 #include <omp.h>
 
 #include <algorithm>
@@ -61,7 +61,7 @@ struct Partition {
     /// After a step: every kRebalanceSteps steps, moves the cuts so that each thread's share is
     /// proportional to its measured rate (particles per busy second), half-way (damped). The machine's
     /// cores do not run at the same speed when other tenants load them, and the bed's bottom is denser:
-    /// equal counts left one thread of the 40k bed waiting 13 % of the time.
+    /// equal counts left one thread of the 40k bed waiting (docs/performance.md, "Design decisions").
     void rebalance() {
         const int T = int(cut.size()) - 1;
         if (T < 2 || ++stepsMeasured < kRebalanceSteps) return;

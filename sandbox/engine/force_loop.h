@@ -108,7 +108,7 @@ struct PairArrays {
 /// entry's row): the first only tests which entries touch, without a branch, and lists them; the
 /// second runs the contact kernel on the listed ones. Why: with the test and the kernel in one loop,
 /// and a loop per row, the branches "touching?" (about 60 % yes on a settled bed) and "end of row?"
-/// (rows of 0–8 entries) were mispredicted about twice per particle-step (callgrind --branch-sim), and a
+/// (rows of 0–8 entries) were often mispredicted (callgrind --branch-sim; docs/performance.md), and a
 /// misprediction also throws away the next contact's work that the core had started. Results are the
 /// same bits: force[i] starts at zero and row i's terms are added in the same order as before.
 template <class Model>
@@ -139,7 +139,7 @@ void pairRows(const PairArrays& arrays, int lo, int hi, std::vector<CrossTerm>& 
     for (int top = kEnd; top > kBegin;) {
         const int bottom = std::max(kBegin, top - kPairChunk);
         // Pass 1: which entries touch (entries from the last down: the whole pass then streams through
-        // the entry arrays in one direction; ascending entries within descending rows was 15 % slower).
+        // the entry arrays in one direction; ascending entries within descending rows was slower).
         int hits = 0;
         for (int k = top - 1; k >= bottom; --k) {
             const PairState& a = ps[entryRow[k]];
@@ -156,8 +156,8 @@ void pairRows(const PairArrays& arrays, int lo, int hi, std::vector<CrossTerm>& 
         top = bottom;
         // Pass 2: the contacts, in the same order. The history of the contact kPrefetch ahead is
         // prefetched: the touching entries are a sparse, descending walk through the 64-byte histories,
-        // and the load of the shear spring was the loop's hottest stall (perf annotate, 7 % of its
-        // samples). 40k bed, alternated pairs: 1.08× at one thread, 1.03× at two (2026-12-21).
+        // and the load of the shear spring was the loop's hottest stall (perf annotate; the gain is in
+        // docs/performance.md, "Design decisions").
         constexpr int kPrefetch = 6;
         for (int q = 0; q < hits; ++q) {
             if (q + kPrefetch < hits) __builtin_prefetch(&hist[hitEntry[q + kPrefetch]], 1, 3);
@@ -319,8 +319,8 @@ void toolContactsOf(World& w, const ForceScratch& s, int i, ToolScratch& sc) {
     // The usual case, a particle resting on the same walls or faces as last step: each hit is the old
     // contact at the same place in the list (same tool, triangle and feature), which is the one the
     // hand-over below would pick for it. Its history is updated where it lies: no list is rebuilt and
-    // nothing is copied (the same bits; the tool loop was 8 % of the 40k bed's step, a third of it
-    // in building, handing over and copying 200-byte contacts).
+    // nothing is copied (the same bits; on a settled bed, building, handing over and copying 200-byte
+    // contacts was a large part of the tool loop: docs/performance.md, "Design decisions").
     bool same = all.size() == old.size();
     for (size_t a = 0; same && a < all.size(); ++a)
         same = old[a].tool == all[a].tool && old[a].triangle == all[a].hit.triangle &&
@@ -347,7 +347,7 @@ void toolContactsOf(World& w, const ForceScratch& s, int i, ToolScratch& sc) {
     // Copied, not swapped: each particle keeps its own buffer (no allocation once warm), so the
     // buffers stay where the first sweep allocated them, in particle order. Swapping handed every
     // particle its predecessor's buffer, scattering them over the heap: loading a particle's old
-    // contacts was then a cache miss, 40 % of the tool loop (perf, 40k bed, 2026-12-18).
+    // contacts was then a cache miss, the tool loop's hottest spot (docs/performance.md, "Design decisions").
     old.assign(fresh.begin(), fresh.end());
 }
 
@@ -442,7 +442,7 @@ void computeForces(World& w, NeighborList& nl, ForceScratch& s) {
     // cutters lie in the top layers of a bed). Their forces are added after the crossing terms, each
     // particle's contacts in order: the same order as a tool loop run after the pair loop.
     // Below kParallelMin no OpenMP construct is entered at all: even a serialised region's barriers
-    // cost futex system calls (≈ 10 µs per step, measured on the one-particle drop simulator).
+    // cost futex system calls (the one-particle drop simulator: docs/performance.md, "Design decisions").
     const bool tools = !w.tools.empty();
     const int nt = int(w.tools.size());
     const int nBlocks = (n + kToolLoadBlock - 1) / kToolLoadBlock;

@@ -146,7 +146,7 @@ bool NeighborList::rowsDense(const std::vector<Vec3>& x, const std::vector<doubl
     // thread t over its equal share of the particles with its own counts. The cells' starts are the
     // prefix sum over (cell, thread), so within a cell thread 0's particles come first, then thread
     // 1's, each ascending: the same order as one thread, for any thread count. The scatter was the
-    // build's largest serial part (11 ns per particle of 18, cutter scene, 2026-12-18).
+    // build's largest serial part (cutter scene; docs/performance.md, "Design decisions").
     auto coord = [](double v, int m) { return std::min(m - 1, std::max(0, int(v))); };
     auto sortPass = [&](int t, int T) {
         std::vector<int>& count = sc.counts[size_t(t)];  // this thread's count, then its next slot, per cell
@@ -250,7 +250,7 @@ bool NeighborList::rowsDense(const std::vector<Vec3>& x, const std::vector<doubl
     // Below kParallelMin no OpenMP construct is entered (a serialised region's barriers still cost
     // futex system calls, see force_loop.h). Threads take contiguous shares, balanced by their measured
     // time (buildShares): the two vCPUs of this machine type often do not run at the same speed (two
-    // one-thread runs side by side: 7.8 and 5.9 M particle-steps/s, 2026-12-18), and with equal counts
+    // one-thread runs side by side: docs/performance.md, "Design decisions"), and with equal counts
     // the faster one waited for the slower at every build.
     if (n < kParallelMin) {
         buffers.resize(1);

@@ -2,14 +2,14 @@
 // Particle–particle neighbour list with a skin (Verlet list), built from a cell grid: dense over the
 // particles' bounding box when that needs at most 16 cells per particle, hashed cells otherwise. The
 // dense build copies the particles into cell order, so that the candidates of three adjacent cells are
-// one run of memory, and tests them without a branch: 218 ns per particle per build on the 40k bed
-// with one thread and 116 ns with two, against 906 and 546 ns for the hashed build alone
-// (bench/neighbor_bench.cpp, 2026-12-18). It matters for scenes with fast particles: the cutter scene
+// one run of memory, and tests them without a branch: several times faster per build than the hashed
+// build alone (bench/neighbor_bench.cpp; the figures are in docs/performance.md, "Design decisions").
+// It matters for scenes with fast particles: the cutter scene
 // rebuilds about every second step.
 //
-// Why not Bullet's broadphase for particle pairs: measured on this machine (docs/physics.md, "The software stack")
-// btDbvtBroadphase with a near callback costs ≈ 8.4 ms per step for 40 000 spheres, which alone exceeds
-// the whole step budget of the performance target (4.4e6 particle-steps/s → 9 ms per step for everything).
+// Why not Bullet's broadphase for particle pairs: measured on this machine type, btDbvtBroadphase with a
+// near callback alone costs more per step than the whole step budget of the performance target
+// (docs/physics.md, "The software stack"; docs/performance.md, "Design decisions").
 // A skin list is rebuilt only when some particle moved more than skin/2, so a settled bed pays for the
 // search once every many steps. Bullet keeps the job it is good at: the triangle BVH of the tool meshes.
 //
@@ -67,7 +67,7 @@ private:
 
     double skin_ = 0;
     /// Buffers of build(), kept between builds: fresh multi-megabyte vectors every build cost page
-    /// faults (3 % of the 40k bed's run time in the kernel, perf 2026-12-17).
+    /// faults (perf; docs/performance.md, "Design decisions").
     struct CellItem {
         Vec3 x;
         double radius;

@@ -48,7 +48,7 @@ Simulation::Simulation(const Scene& scene) : scene_(scene) {
     checkTimeStep(scene_, world_);
     // Skin: by default a quarter of the largest radius; a settled bed then rebuilds rarely. A fast flow
     // rebuilds whenever its fastest particle moved skin/2, so scenes with one set a larger skin
-    // (docs/performance.md: the Dual-Rasp flow phase runs 30 % faster with a skin of one radius).
+    // (docs/performance.md, "Design decisions": the Dual-Rasp flow phase runs faster with a one-radius skin).
     // The skin changes only which non-touching pairs are listed, never the forces.
     neighbors_.setSkin(scene_.neighborSkin ? *scene_.neighborSkin : 0.25 * std::max(world_.maxRadius(), 1e-12));
     syncClumpMembers();
@@ -256,7 +256,7 @@ double Simulation::elasticEnergy() const {
 // ---- restart ---------------------------------------------------------------------------------------
 
 namespace {
-// Version 2 (2026-12-17): the neighbour list's unused reverse index is no longer stored.
+// Version 2: the neighbour list's unused reverse index is no longer stored.
 constexpr char kMagic[8] = {'R', 'A', 'S', 'P', 'R', 'S', 'T', '2'};
 constexpr char kMagicV1[8] = {'R', 'A', 'S', 'P', 'R', 'S', 'T', '1'};
 

@@ -2,8 +2,8 @@
 // Which particles can touch a tool before the neighbour list is next rebuilt: the tool loop visits only
 // these, instead of testing every particle against every tool in every step.
 //
-// Why: on the 20k bed in its five-plane tray the tool loop cost 202 instructions per particle-step
-// (callgrind, 2026-12-17), 60 % of them spent rejecting the 88 % of particles that touch no tool.
+// Why: on a settled bed in its five-plane tray most of the tool loop's instructions were spent
+// rejecting the many particles that touch no tool (callgrind; docs/performance.md, "Design decisions").
 //
 // Why it is exact (the same contacts, the same bits as testing every particle): let the list be made
 // from the positions x_c of one step. Until the neighbour list is next rebuilt, every particle stays

@@ -76,8 +76,8 @@ struct World {
 
 /// The per-particle arrays of the integration loops as raw pointers, copied into the loop's closure.
 /// Why: reached through `World&` (a std::vector's data pointer behind a reference), every base pointer
-/// and scalar was reloaded after each store in the loop (measured in the disassembly of kickDrift:
-/// 89 instructions per particle, about half of them reloads).
+/// and scalar was reloaded after each store in the loop (seen in the disassembly of kickDrift; the
+/// instruction counts are in docs/performance.md, "Design decisions").
 struct StepArrays {
     explicit StepArrays(World& w)
         : x(w.x.data()), v(w.v.data()), omega(w.omega.data()), force(w.force.data()), torque(w.torque.data()),

@@ -131,3 +131,7 @@ add_test(NAME plot_scripts_write_every_png COMMAND ${CMAKE_SOURCE_DIR}/tools/tes
 # The benchmark's bed converter (bench/liggghts/beds.py, issue 7): round trips and carving, no LIGGGHTS.
 add_test(NAME bench_liggghts_beds_converter COMMAND /usr/bin/python3 ${CMAKE_SOURCE_DIR}/bench/liggghts/test_beds.py
   WORKING_DIRECTORY ${CMAKE_SOURCE_DIR})
+
+# The layering of docs/architecture.md: includes follow the libraries' link graph, no include cycles.
+add_test(NAME layering_includes_follow_the_link_graph COMMAND /usr/bin/python3 ${CMAKE_SOURCE_DIR}/tools/check_layers.py
+  WORKING_DIRECTORY ${CMAKE_SOURCE_DIR})

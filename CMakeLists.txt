@@ -88,6 +88,7 @@ add_executable(rasp_tests
   tests/test_calibration.cpp
   tests/test_chung_ooi.cpp
   tests/test_chung_ooi_scenes.cpp
+  tests/test_cli.cpp
   tests/test_compare.cpp
   tests/test_cutter_generator.cpp
   tests/test_diagnose.cpp
@@ -114,7 +115,7 @@ add_executable(rasp_tests
   tests/test_tool_motion.cpp
   tests/test_tracker.cpp
 )
-target_link_libraries(rasp_tests PRIVATE rasp_cli_commands doctest::doctest)
+target_link_libraries(rasp_tests PRIVATE rasp_cli doctest::doctest)
 # The sweep tests run cases through the sandbox binary.
 add_dependencies(rasp_tests sandbox)
 target_compile_definitions(rasp_tests PRIVATE RASP_SANDBOX_EXE="$<TARGET_FILE:sandbox>" RASP_SOURCE_DIR="${CMAKE_SOURCE_DIR}")

@@ -613,7 +613,7 @@ TEST_CASE("cutter generator: make-cutter STL in millimetres round-trips through 
     // ≈ surface area (≈ 6e3 mm²) × 1.3e-6 mm ≈ 8e-3 mm³ ≈ 6e-7 of 14e3 mm³; we allow 2e-6.
     const std::string spec = tempPath("spec.yaml"), stl = tempPath("cutter.stl");
     writeText(spec, "type: cutter\nteeth_per_row: 8\n");
-    CHECK(makePartCommand({spec, "-o", stl}) == 0);
+    CHECK(makePartCommand({spec, stl, {}}) == 0);
     CutterSpec s;
     s.teeth_per_row = 8;
     const TriMesh ref = generateCutter(s);
@@ -622,11 +622,10 @@ TEST_CASE("cutter generator: make-cutter STL in millimetres round-trips through 
     CHECK(back.isWatertight());
     CHECK(back.volume() == doctest::Approx(ref.volume()).epsilon(2e-6));
     // --set edits the spec like in `sandbox run`.
-    CHECK(makePartCommand({spec, "--set", "teeth_per_row=6", "-o", stl}) == 0);
+    CHECK(makePartCommand({spec, stl, {"teeth_per_row=6"}}) == 0);
     CHECK(importMesh(stl, 1e-3).triangles.size() == generateCutter(withTeeth(6)).triangles.size());
-    CHECK_THROWS_WITH_AS(makePartCommand({spec}), doctest::Contains("-o"), InputError);
-    CHECK_THROWS_WITH_AS(makePartCommand({"-o", stl}), doctest::Contains("spec"), InputError);
-    CHECK_THROWS_AS(makePartCommand({tempPath("missing.yaml"), "-o", stl}), InputError);
+    // A missing -o or spec is the command line's to refuse (tests/test_cli.cpp).
+    CHECK_THROWS_AS(makePartCommand({tempPath("missing.yaml"), stl, {}}), InputError);
     std::filesystem::remove(spec);
     std::filesystem::remove(stl);
 }

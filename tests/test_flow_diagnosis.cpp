@@ -9,6 +9,7 @@
 #include <fstream>
 #include <random>
 
+#include "sandbox/cli/command_line.h"
 #include "sandbox/diagnose/diagnose_command.h"
 #include "sandbox/core/errors.h"
 #include "sandbox/diagnose/flight_simulator.h"
@@ -235,9 +236,12 @@ std::string renderAndTrack(const rasp::test::TempDir& dir, const std::string& sc
                            std::vector<std::string> sets) {
     const std::string run = dir / (tag + "_run"), track = dir / (tag + "_track");
     REQUIRE(rasp::test::runQuiet(scene, run, sets) == 0);
-    const rasp::TrackResult tr = rasp::runTracker(rasp::parseTrackArgs(
-        {run + "/frames/side", "--camera", run + "/frames/side/calibration.yaml", "-o", track, "--fps", "2000",
-         "--plane-y", "0", "--no-overlay", "--quiet"}));
+    rasp::cli::CommandLine cl;
+    REQUIRE(rasp::cli::parseCommandLine({"track", run + "/frames/side", "--camera", run + "/frames/side/calibration.yaml",
+                                         "-o", track, "--fps", "2000", "--plane-y", "0", "--no-overlay", "--quiet"},
+                                        cl)
+                .run);
+    const rasp::TrackResult tr = rasp::runTracker(cl.track);
     MESSAGE(tag << ": " << tr.frames << " frames, " << tr.tracks << " tracks");
     CHECK(tr.tracks >= 20);
     return track + "/tracks.csv";

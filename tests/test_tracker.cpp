@@ -13,6 +13,7 @@
 #include <set>
 #include <sstream>
 
+#include "sandbox/cli/command_line.h"
 #include "sandbox/core/errors.h"
 #include "sandbox/core/json_writer.h"
 #include "sandbox/track/track_command.h"
@@ -468,6 +469,17 @@ struct FootageDir {
                 "--separation", "3", "--gate", "3", "--max-step", "8", "--quiet"};
     }
 };
+
+/// `sandbox track ARGS...` as the program runs it: the command line parsed (a refusal is thrown as an
+/// InputError carrying its message), then the command.
+int trackCommand(const std::vector<std::string>& args) {
+    std::vector<std::string> words = {"track"};
+    words.insert(words.end(), args.begin(), args.end());
+    rasp::cli::CommandLine cl;
+    const rasp::cli::ParseOutcome p = rasp::cli::parseCommandLine(words, cl);
+    if (!p.run) throw InputError(p.error);
+    return rasp::trackCommand(cl.track);
+}
 
 std::vector<std::vector<std::string>> readCsv(const std::string& path) {
     std::ifstream in(path);

@@ -175,8 +175,6 @@ BuiltPart generateAnyPart(const YamlNode& node) {
     return part;
 }
 
-const char* kMakePartUsage = "usage: sandbox make-cutter SPEC.yaml -o OUT.stl [--set key=value]...";
-
 }  // namespace
 
 // --- public ---------------------------------------------------------------------------------------------
@@ -245,29 +243,10 @@ TriMesh generateGuide(const GuideSpec& spec) {
 
 TriMesh generatePart(const YamlNode& spec) { return generateAnyPart(spec).mesh; }
 
-int makePartCommand(const std::vector<std::string>& args) {
-    std::string specPath, outPath;
-    std::vector<std::string> sets;
-    for (size_t a = 0; a < args.size(); ++a) {
-        const std::string& s = args[a];
-        if (s == "-o" || s == "--out") {
-            if (++a >= args.size()) throw InputError(std::string("make-cutter: -o needs a file name; ") + kMakePartUsage);
-            outPath = args[a];
-        } else if (s == "--set") {
-            if (++a >= args.size()) throw InputError(std::string("make-cutter: --set needs key=value; ") + kMakePartUsage);
-            sets.push_back(args[a]);
-        } else if (s.rfind("--set=", 0) == 0) {
-            sets.push_back(s.substr(6));
-        } else if (!s.empty() && s[0] == '-') {
-            throw InputError("make-cutter: unknown option '" + s + "'; " + kMakePartUsage);
-        } else if (specPath.empty()) {
-            specPath = s;
-        } else {
-            throw InputError("make-cutter: unexpected argument '" + s + "'; " + kMakePartUsage);
-        }
-    }
-    if (specPath.empty()) throw InputError(std::string("make-cutter needs a spec file; ") + kMakePartUsage);
-    if (outPath.empty()) throw InputError(std::string("make-cutter needs -o OUT.stl; ") + kMakePartUsage);
+int makePartCommand(const MakePartOptions& opt) {
+    // The command line is read in sandbox/cli (CLI11); these names keep the body as it was.
+    const std::string &specPath = opt.specPath, &outPath = opt.outPath;
+    const std::vector<std::string>& sets = opt.overrides;
 
     YamlDocument doc = YamlDocument::fromFile(specPath);
     doc.applyOverrides(sets);

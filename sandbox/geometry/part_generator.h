@@ -56,12 +56,18 @@ TriMesh generateGuide(const GuideSpec& spec);
 /// Reads `type: cutter|cup|guide` (required) and generates that part from the same map [m].
 TriMesh generatePart(const YamlNode& spec);
 
-/// The command `sandbox make-cutter SPEC.yaml -o OUT.stl [--set key=value]...`; `args` are the words
-/// after "make-cutter". Works for every part type. Writes a binary STL in MILLIMETRES (the mesh scaled
+/// What `sandbox make-cutter SPEC.yaml -o OUT.stl [--set key=value]...` asks for.
+struct MakePartOptions {
+    std::string specPath;
+    std::string outPath;                 ///< the STL to write
+    std::vector<std::string> overrides;  ///< --set key=value, applied to the spec
+};
+
+/// The command `sandbox make-cutter`. Works for every part type. Writes a binary STL in MILLIMETRES (the mesh scaled
 /// by 1e3; the 80-byte header says "units mm"), and prints one line:
 ///   assets/cutter_default.stl: cutter, 3696 triangles, watertight yes, volume 14184.2 mm^3,
 ///   bbox [-22, 22] x [-22, 22] x [-6, 6] mm, tip radius 22 mm
-/// (the tip radius only for cutters). Returns 0; bad arguments or specs throw InputError.
-int makePartCommand(const std::vector<std::string>& args);
+/// (the tip radius only for cutters). Returns 0; bad specs throw InputError.
+int makePartCommand(const MakePartOptions& opt);
 
 }  // namespace rasp

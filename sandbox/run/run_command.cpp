@@ -485,8 +485,8 @@ int runScene(const RunOptions& opt) {
     return exitCode;
 }
 
-int checkScene(const std::string& scenePath, const std::vector<std::string>& overrides) {
-    Scene scene = loadScene(scenePath, overrides);
+int checkScene(const CheckOptions& opt) {
+    Scene scene = loadScene(opt.scenePath, opt.overrides);
     if (!prepareBeds(scene, BedRunner{}, true)) {
         std::printf("%s: valid (the bed scene it loads is not cached yet: `sandbox run` makes it first, so the\n"
                     "  world and its time-step limits are checked then)\n", scene.file.c_str());

@@ -12,11 +12,16 @@ struct RunOptions {
     bool quiet = false;                  ///< no progress lines
 };
 
+struct CheckOptions {
+    std::string scenePath;
+    std::vector<std::string> overrides;  ///< --set key.path=value
+};
+
 /// `sandbox run`: runs a scene and writes summary.json, particles_final.csv, VTK series, tool_loads.csv
 /// and restart files into outDir. Returns the process exit code (0 ok, 130 interrupted).
 int runScene(const RunOptions& opt);
 
 /// `sandbox check`: validates the scene, builds the world (dt checked) and prints a short report.
-int checkScene(const std::string& scenePath, const std::vector<std::string>& overrides);
+int checkScene(const CheckOptions& opt);
 
 }  // namespace rasp

@@ -21,36 +21,6 @@ namespace fs = std::filesystem;
 
 namespace {
 
-double number(const std::string& option, const std::string& value) {
-    char* end = nullptr;
-    const double x = std::strtod(value.c_str(), &end);
-    if (value.empty() || *end != '\0' || !std::isfinite(x))
-        throw InputError("track: " + option + ": expected a number, found '" + value + "'");
-    return x;
-}
-
-double positive(const std::string& option, const std::string& value) {
-    const double x = number(option, value);
-    if (!(x > 0)) throw InputError("track: " + option + ": expected a number > 0, found '" + value + "'");
-    return x;
-}
-
-int integer(const std::string& option, const std::string& value, int lo) {
-    const double x = number(option, value);
-    if (x != std::floor(x) || x < lo || x > 1e9)
-        throw InputError("track: " + option + ": expected an integer >= " + std::to_string(lo) + ", found '" + value + "'");
-    return int(x);
-}
-
-Vec3 vector3(const std::string& option, const std::string& value) {
-    std::stringstream ss(value);
-    std::string item;
-    std::vector<double> v;
-    while (std::getline(ss, item, ',')) v.push_back(number(option, item));
-    if (v.size() != 3) throw InputError("track: " + option + ": expected x,y,z, found '" + value + "'");
-    return {v[0], v[1], v[2]};
-}
-
 /// Bresenham line, clipped to the image.
 void drawLine(Image& im, double u0, double v0, double u1, double v1, Rgb8 c) {
     int x0 = int(std::lround(u0)), y0 = int(std::lround(v0));
@@ -127,87 +97,6 @@ bool writeOverlay(FrameSource& src, const std::vector<ImageTrack>& tracks, const
 }
 
 }  // namespace
-
-TrackOptions parseTrackArgs(const std::vector<std::string>& args) {
-    TrackOptions o;
-    for (size_t a = 0; a < args.size(); ++a) {
-        const std::string& s = args[a];
-        auto value = [&]() -> const std::string& {
-            if (a + 1 >= args.size()) throw InputError("track: " + s + " needs a value");
-            return args[++a];
-        };
-        if (s == "--camera") o.calibration = value();
-        else if (s == "-o" || s == "--out") o.outDir = value();
-        else if (s == "--fps") o.fps = positive(s, value());
-        else if (s == "--exposure-s") {
-            o.exposureS = number(s, value());
-            if (o.exposureS < 0) throw InputError("track: --exposure-s: expected a time >= 0 s");
-        } else if (s == "--plane-x" || s == "--plane-y" || s == "--plane-z" || s == "--plane") {
-            if (o.havePlane) throw InputError("track: give one measurement plane (--plane-x/-y/-z or --plane), not several");
-            o.plane = parsePlaneOption(s, value());
-            o.havePlane = true;
-        } else if (s == "--surface" || s == "--surface-x" || s == "--surface-y" || s == "--surface-z") {
-            o.surface = parsePlaneOption(s, value());
-            o.haveSurface = true;
-        } else if (s == "--surface-bounds") {
-            std::stringstream ss(value());
-            std::string item;
-            std::vector<double> v;
-            while (std::getline(ss, item, ',')) v.push_back(number(s, item));
-            if (v.size() != 6 || v[0] > v[3] || v[1] > v[4] || v[2] > v[5])
-                throw InputError("track: --surface-bounds: expected x0,y0,z0,x1,y1,z1 [m] with min <= max");
-            o.surfaceBounds = {Vec3(v[0], v[1], v[2]), Vec3(v[3], v[4], v[5])};
-            o.haveBounds = true;
-        } else if (s == "--forward") o.forward = vector3(s, value());
-        else if (s == "--up") o.up = vector3(s, value());
-        else if (s == "--threshold") o.detect.threshold = positive(s, value());
-        else if (s == "--sigma") o.detect.sigmaFactor = positive(s, value());
-        else if (s == "--min-area") o.detect.minArea = integer(s, value(), 1);
-        else if (s == "--separation") {
-            o.detect.separation = number(s, value());
-            if (o.detect.separation < 0) throw InputError("track: --separation: expected a distance >= 0 px");
-        } else if (s == "--dark") o.detect.polarity = DetectOptions::Polarity::Dark;
-        else if (s == "--both") o.detect.polarity = DetectOptions::Polarity::Both;
-        else if (s == "--roi") {
-            std::stringstream ss(value());
-            std::string item;
-            std::vector<int> v;
-            while (std::getline(ss, item, ',')) v.push_back(integer(s, item, 0));
-            if (v.size() != 4 || v[2] <= v[0] || v[3] <= v[1])
-                throw InputError("track: --roi: expected x0,y0,x1,y1 [px] with x0 < x1 and y0 < y1 (columns x0..x1-1, "
-                                 "rows y0..y1-1)");
-            for (int k = 0; k < 4; ++k) o.detect.roi[k] = v[size_t(k)];
-        }
-        else if (s == "--gate") o.link.gate = positive(s, value());
-        else if (s == "--max-step") o.link.maxStep = positive(s, value());
-        else if (s == "--max-gap") o.link.maxGap = integer(s, value(), 0);
-        else if (s == "--min-length") o.link.minLength = integer(s, value(), 2);
-        else if (s == "--bridge-gap") o.link.bridgeGap = integer(s, value(), 0);
-        else if (s == "--bridge-growth") {
-            o.link.bridgeGrowth = number(s, value());
-            if (o.link.bridgeGrowth < 0) throw InputError("track: --bridge-growth: expected a rate >= 0 px/frame");
-        } else if (s == "--fit-frames") o.fitFrames = integer(s, value(), 2);
-        else if (s == "--bins") o.bins = integer(s, value(), 1);
-        else if (s == "--background-frames") {
-            o.backgroundFrames = integer(s, value(), 1);
-            if (o.backgroundFrames % 2 == 0) throw InputError("track: --background-frames: expected an odd number");
-        } else if (s == "--no-overlay") o.overlay = false;
-        else if (s == "--overlay-fps") o.overlayFps = positive(s, value());
-        else if (s == "--quiet") o.quiet = true;
-        else if (!s.empty() && s[0] == '-') throw InputError("track: unknown option '" + s + "'");
-        else if (o.input.empty()) o.input = s;
-        else throw InputError("track: unexpected argument '" + s + "' (the input is '" + o.input + "')");
-    }
-    if (o.input.empty()) throw InputError("track: missing the input (a video file or a directory of PNG frames)");
-    if (o.calibration.empty()) throw InputError("track: missing --camera CALIBRATION.yaml");
-    if (o.outDir.empty()) throw InputError("track: missing -o OUT");
-    if (!(o.fps > 0)) throw InputError("track: missing --fps (the camera's frame rate [1/s])");
-    if (!o.havePlane)
-        throw InputError("track: missing the measurement plane: --plane-y Y (or -x, -z) or --plane px,py,pz,nx,ny,nz [m]");
-    if (o.haveBounds && !o.haveSurface) throw InputError("track: --surface-bounds needs --surface");
-    if (o.exposureS > 1.0 / o.fps) throw InputError("track: --exposure-s is longer than a frame (1/fps)");
-    return o;
-}
 
 TrackResult runTracker(const TrackOptions& o) {
     const CalibratedCamera cam = readCameraCalibration(o.calibration);
@@ -312,8 +201,8 @@ TrackResult runTracker(const TrackOptions& o) {
     return r;
 }
 
-int trackCommand(const std::vector<std::string>& args) {
-    runTracker(parseTrackArgs(args));
+int trackCommand(const TrackOptions& o) {
+    runTracker(o);
     return 0;
 }
 

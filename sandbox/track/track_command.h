@@ -44,9 +44,6 @@ struct TrackOptions {
     bool quiet = false;
 };
 
-/// Parses the command's arguments (after "track"). Throws InputError with the offending option.
-TrackOptions parseTrackArgs(const std::vector<std::string>& args);
-
 /// What one run of the tracker found (also printed unless quiet).
 struct TrackResult {
     int frames = 0;
@@ -58,7 +55,8 @@ struct TrackResult {
 /// Runs the tracker; throws InputError on bad input.
 TrackResult runTracker(const TrackOptions& o);
 
-/// The command: parse, run, print; returns the exit code (2 on bad input, via main's handler).
-int trackCommand(const std::vector<std::string>& args);
+/// The command: run, print; returns the exit code (2 on bad input, via main's handler). The options come
+/// from the command line (sandbox/cli), which checks each value and that the required ones are there.
+int trackCommand(const TrackOptions& o);
 
 }  // namespace rasp

@@ -2,7 +2,7 @@
 # Installs the Debian 12 packages rasp-dem needs, only those missing (idempotent).
 set -euo pipefail
 PKGS=(build-essential cmake pkg-config git libbullet-dev libeigen3-dev libassimp-dev libosmesa6-dev
-      libyaml-cpp-dev doctest-dev ffmpeg libpng-dev python3 python3-matplotlib
+      libyaml-cpp-dev doctest-dev libcli11-dev ffmpeg libpng-dev python3 python3-matplotlib
       libopenmpi-dev openmpi-bin)
 missing=()
 for p in "${PKGS[@]}"; do

@@ -8,7 +8,14 @@
 #include <string>
 #include <vector>
 
-#include "sandbox/cli/command_line.h"
+// The options structs of the commands (not command_line.h, which includes this file's users' header).
+#include "render/frames/render_command.h"
+#include "sandbox/compare/compare_command.h"
+#include "sandbox/diagnose/diagnose_command.h"
+#include "sandbox/geometry/part_generator.h"
+#include "sandbox/run/run_command.h"
+#include "sandbox/sweep/sweep_command.h"
+#include "sandbox/track/track_command.h"
 
 namespace rasp::cli {
 

@@ -111,11 +111,10 @@ Statistic medianStat() {
 
 Json ciJson(const Interval& ci) { return Json::array({ci.lo, ci.hi}); }
 
-}  // namespace
 
-int compareCommand(const CompareOptions& opt) {
-    if (opt.scenes.size() < 2) throw InputError("compare needs at least two scene files");
-    ensureDirectory(opt.outDir);
+/// The designs of the command line, in order: scene files (validated before any run starts) or the
+/// folders of finished runs / `sandbox track` footage. Labels are made unique.
+std::vector<Design> collectDesigns(const CompareOptions& opt) {
     std::vector<Design> designs;
     for (const std::string& scenePath : opt.scenes) {
         Design d;
@@ -139,6 +138,12 @@ int compareCommand(const CompareOptions& opt) {
         if (!d.results) d.dir = opt.outDir + "/" + d.label;
         designs.push_back(d);
     }
+    return designs;
+}
+
+/// Runs the designs that are scenes (unless --reuse finds their metrics) and reads every design's
+/// cuttings and metrics. Returns 0, or the exit code of the run that did not complete.
+int runDesigns(const CompareOptions& opt, std::vector<Design>& designs) {
     for (size_t k = 0; k < designs.size(); ++k) {
         Design& d = designs[k];
         const bool done = d.results || (opt.reuse && fs::exists(d.dir + "/metrics.json"));
@@ -165,36 +170,62 @@ int compareCommand(const CompareOptions& opt) {
         d.azimuth = finite(d.azimuth);
     }
 
-    // Azimuths unwrapped about the baseline's circular mean.
+    return 0;
+}
+
+/// Unwraps every design's azimuths about the circular mean of the first design that observed any;
+/// returns that centre [deg].
+double unwrapAzimuths(std::vector<Design>& designs) {
     std::vector<double> allAzimuths;
     for (const Design& d : designs)
         if (allAzimuths.empty()) allAzimuths = d.azimuth;  // the first design that observed azimuths
     const double centre = allAzimuths.empty() ? 0.0 : summarizeAzimuth(allAzimuths).unwrapCentre;
     for (Design& d : designs) d.azimuth = unwrapAboutDeg(d.azimuth, centre);
 
-    const int B = opt.resamples;
-    const double conf = 0.95;
-    Json report = Json::object();
+    return centre;
+}
+
+/// The report being written: compare.json and compare.md side by side.
+struct CompareReport {
+    Json json;
+    std::ostringstream md;
+    int resamples = 0;
+    double confidence = 0.95;
+    uint64_t seed = 20261212;  ///< bootstrap seeds are seed + an offset per table and design
+};
+
+void writeDesignsTable(const std::vector<Design>& designs, double centre, CompareReport& rep) {
+    const int B = rep.resamples;
+    const double conf = rep.confidence;
+    Json& report = rep.json;
+    std::ostringstream& md = rep.md;
     report["baseline"] = designs[0].label;
     report["confidence"] = conf;
     report["resamples"] = int64_t(B);
     report["azimuth_unwrap_centre"] = centre;
     report["designs"] = Json::array();
 
-    std::ostringstream md;
     md << "# Design comparison\n\n";
     md << "Baseline: **" << designs[0].label << "**. Deltas are design minus baseline with 95 % percentile-bootstrap "
           "confidence intervals over cuttings (" << B << " resamples); **bold** deltas have an interval that "
           "excludes zero. Azimuths are unwrapped about the baseline's circular mean (" << fmt(centre) << " deg).\n\n";
     md << "| design | run directory | cuttings | cuttings mass [mg] |\n|---|---|---|---|\n";
-    for (const Design& d : designs)
-    {
+    for (const Design& d : designs) {
         const Json& mass = member(member(d.metrics, "cuttings"), "mass");
         md << "| " << d.label << " | `" << d.dir << "` | " << d.speed.size() << " | "
            << (mass.is_number() ? fmt(1e6 * mass.get<double>()) : "n/a") << " |\n";
     }
     md << "\n";
 
+}
+
+/// Speed, elevation and azimuth: per-design summaries and bootstrap deltas against the baseline.
+void writeMetricTables(const std::vector<Design>& designs, CompareReport& rep) {
+    const int B = rep.resamples;
+    const double conf = rep.confidence;
+    const uint64_t seed = rep.seed;
+    Json& report = rep.json;
+    std::ostringstream& md = rep.md;
     struct MetricRef {
         const char* key;
         const char* title;
@@ -211,7 +242,6 @@ int compareCommand(const CompareOptions& opt) {
         dj["cuttings"] = int64_t(designs[k].speed.size());
         report["designs"].push_back(dj);
     }
-    const uint64_t seed = 20261212;
     for (const MetricRef& m : metricsList) {
         md << "## " << m.title << " [" << m.unit << "]\n\n";
         md << "| design | n | mean | median | std | p5 | p95 | Δ mean (95 % CI) | Δ median (95 % CI) |\n"
@@ -249,6 +279,15 @@ int compareCommand(const CompareOptions& opt) {
         md << "\n";
     }
 
+}
+
+/// Capture fractions with bootstrap intervals (runs only: footage does not see where cuttings went).
+void writeCaptureTable(const std::vector<Design>& designs, CompareReport& rep) {
+    const int B = rep.resamples;
+    const double conf = rep.confidence;
+    const uint64_t seed = rep.seed;
+    Json& report = rep.json;
+    std::ostringstream& md = rep.md;
     md << "## Capture in the cup\n\n| design | in cup / cuttings | by count (95 % CI) | by mass | entered the cup | Δ by count (95 % CI) |\n"
           "|---|---|---|---|---|---|\n";
     for (size_t k = 0; k < designs.size(); ++k) {
@@ -281,6 +320,12 @@ int compareCommand(const CompareOptions& opt) {
            << (cap["mass_fraction"].is_null() ? "n/a" : fmt(100 * cap["mass_fraction"].get<double>(), 3) + " %") << " | "
            << cap["entered_cup"].get<int64_t>() << " | " << delta << " |\n";
     }
+}
+
+/// Tool and arm loads (time series: no bootstrap intervals).
+void writeLoadTables(const std::vector<Design>& designs, CompareReport& rep) {
+    Json& report = rep.json;
+    std::ostringstream& md = rep.md;
     md << "\n## Loads (mean over the measurement window)\n\n"
           "| design | tool | axis torque [mN·m] | drive power [W] | mean force [N] | peak force [N] |\n|---|---|---|---|---|---|\n";
     for (size_t k = 0; k < designs.size(); ++k) {
@@ -314,6 +359,25 @@ int compareCommand(const CompareOptions& opt) {
     md << "\nLoads are time series (consecutive samples are correlated), so they carry no bootstrap interval.\n\n";
     md << "Plots: `compare_speed.png`, `compare_elevation.png`, `compare_azimuth.png`, `compare_capture.png`.\n";
 
+}
+
+}  // namespace
+
+int compareCommand(const CompareOptions& opt) {
+    if (opt.scenes.size() < 2) throw InputError("compare needs at least two scene files");
+    ensureDirectory(opt.outDir);
+    std::vector<Design> designs = collectDesigns(opt);
+    if (const int rc = runDesigns(opt, designs); rc != 0) return rc;
+    const double centre = unwrapAzimuths(designs);
+    CompareReport rep;
+    rep.resamples = opt.resamples;
+    rep.json = Json::object();
+    writeDesignsTable(designs, centre, rep);
+    writeMetricTables(designs, rep);
+    writeCaptureTable(designs, rep);
+    writeLoadTables(designs, rep);
+    const Json& report = rep.json;
+    const std::ostringstream& md = rep.md;
     writeFileAtomic(opt.outDir + "/compare.json", dumpJson(report) + "\n");
     writeFileAtomic(opt.outDir + "/compare.md", md.str());
 

@@ -117,8 +117,19 @@ void NeighborList::rowsHashed(const std::vector<Vec3>& x, const std::vector<doub
 
 }
 
-bool NeighborList::rowsDense(const std::vector<Vec3>& x, const std::vector<double>& radius,
-                             const std::vector<int32_t>& clump, double cell) {
+namespace {
+/// The dense build's grid: cells of size 1/inv from lo over the particles' bounding box, cell
+/// (ix, iy, iz) numbered ix + nx * (iy + ny * iz).
+struct DenseGrid {
+    Vec3 lo;
+    double inv;
+    int nx, ny, nz;
+    size_t nCells;
+};
+
+/// The grid over the particles' bounding box with cells of size cell, or false when there are no
+/// particles, one is not finite, or the box needs too many cells.
+static inline bool denseGrid(const std::vector<Vec3>& x, double cell, DenseGrid& g) {
     const int n = int(x.size());
     if (n == 0) return false;
     Vec3 lo = x[0], hi = x[0];
@@ -133,7 +144,128 @@ bool NeighborList::rowsDense(const std::vector<Vec3>& x, const std::vector<doubl
     const double maxCells = 16.0 * double(n) + 4096.0;
     if (!((span.x() + 1) * (span.y() + 1) * (span.z() + 1) <= maxCells)) return false;
     const int nx = int(span.x()) + 1, ny = int(span.y()) + 1, nz = int(span.z()) + 1;
-    const size_t nCells = size_t(nx) * size_t(ny) * size_t(nz);
+    g = {lo, inv, nx, ny, nz, size_t(nx) * size_t(ny) * size_t(nz)};
+    return true;
+}
+
+// The two passes below are templates over the scratch type only because NeighborList::BuildScratch is
+// private: deduction lets them take it without naming it. They were lambdas of rowsDense; the same code.
+
+/// Thread t of T's part of the counting sort of the particles into cell order (see rowsDense).
+template <class Scratch>
+static inline void denseCellSort(Scratch& sc, const DenseGrid& g, const std::vector<Vec3>& x,
+                                 const std::vector<double>& radius, const std::vector<int32_t>& clump, int t,
+                                 int T) {
+    const int n = int(x.size());
+    const Vec3 lo = g.lo;
+    const double inv = g.inv;
+    const int nx = g.nx, ny = g.ny, nz = g.nz;
+    const size_t nCells = g.nCells;
+    std::vector<int>& cellOf = sc.bucketItems;  // reused: cell of each particle
+    std::vector<int>& cellStart = sc.bucketStart;
+    auto& items = sc.items;
+    auto coord = [](double v, int m) { return std::min(m - 1, std::max(0, int(v))); };
+    std::vector<int>& count = sc.counts[size_t(t)];  // this thread's count, then its next slot, per cell
+    count.assign(nCells, 0);
+    const int a = ownedBegin(n, t, T), b = ownedBegin(n, t + 1, T);
+    for (int i = a; i < b; ++i) {
+        const Vec3 c = (x[size_t(i)] - lo) * inv;
+        const int ix = coord(c.x(), nx), iy = coord(c.y(), ny), iz = coord(c.z(), nz);
+        cellOf[size_t(i)] = ix + nx * (iy + ny * iz);
+        count[size_t(cellOf[size_t(i)])]++;
+    }
+#pragma omp barrier
+    // Prefix sum over the cells in T ranges: first each range's total, then its running sums.
+    const size_t c0 = size_t(ownedBegin(int(nCells), t, T)), c1 = size_t(ownedBegin(int(nCells), t + 1, T));
+    int total = 0;
+    for (int u = 0; u < T; ++u)
+        for (size_t c = c0; c < c1; ++c) total += sc.counts[size_t(u)][c];
+    sc.rangeTotal[size_t(t)] = total;
+#pragma omp barrier
+    int run = 0;
+    for (int u = 0; u < t; ++u) run += sc.rangeTotal[size_t(u)];
+    for (size_t c = c0; c < c1; ++c) {
+        cellStart[c] = run;
+        for (int u = 0; u < T; ++u) {
+            const int k = sc.counts[size_t(u)][c];
+            sc.counts[size_t(u)][c] = run;
+            run += k;
+        }
+    }
+#pragma omp barrier
+    for (int i = a; i < b; ++i)
+        items[size_t(count[size_t(cellOf[size_t(i)])]++)] = {x[size_t(i)], radius[size_t(i)], i, clump[size_t(i)]};
+}
+
+/// Ascending partners: insertion sort (rows hold a few entries).
+static inline void sortRow(int* row, int m) {
+    for (int a = 1; a < m; ++a) {
+        const int v = row[a];
+        int b = a - 1;
+        while (b >= 0 && row[b] > v) {
+            row[b + 1] = row[b];
+            --b;
+        }
+        row[b + 1] = v;
+    }
+}
+
+/// The candidate rows first .. last-1 from the particles in cell order, appended to buf (thread tid's).
+/// buf's size is its allocated extent, len the part in use: growing it only when a cell row might
+/// not fit (value-initialising the new tail), never shrinking it per row.
+template <class Scratch>
+static inline void denseRows(Scratch& sc, const DenseGrid& g, const std::vector<Vec3>& x,
+                             const std::vector<double>& radius, const std::vector<int32_t>& clump, double skin,
+                             int first, int last, std::vector<int>& buf, int tid) {
+    const int nx = g.nx, ny = g.ny, nz = g.nz;
+    const std::vector<int>& cellOf = sc.bucketItems;
+    const auto* it = sc.items.data();
+    const int* start = sc.bucketStart.data();
+    std::vector<int>& rowLen = sc.rowLen;
+    std::vector<int>& rowOffset = sc.rowOffset;
+    std::vector<int>& rowThread = sc.rowThread;
+    size_t len = 0;
+    for (int i = first; i < last; ++i) {
+        const Vec3 xi = x[size_t(i)];
+        const double ri = radius[size_t(i)];
+        const int32_t ci = clump[size_t(i)];
+        const int c = cellOf[size_t(i)];
+        const int ix = c % nx, iy = (c / nx) % ny, iz = c / (nx * ny);
+        const int x0 = std::max(ix - 1, 0), x1 = std::min(ix + 1, nx - 1);
+        const size_t begin = len;
+        for (int z = std::max(iz - 1, 0); z <= std::min(iz + 1, nz - 1); ++z)
+            for (int y = std::max(iy - 1, 0); y <= std::min(iy + 1, ny - 1); ++y) {
+                const int base = nx * (y + ny * z);
+                const int k0 = start[base + x0], k1 = start[base + x1 + 1];
+                if (buf.size() < len + size_t(k1 - k0)) buf.resize(2 * (len + size_t(k1 - k0)) + 64);
+                int* out = buf.data();
+                for (int k = k0; k < k1; ++k) {
+                    const auto& b = it[k];
+                    const double cut = ri + b.radius + skin;
+                    // The same test as the hashed path, without a branch: the candidate is written
+                    // and kept only if it passes.
+                    const bool keep = (b.index > i) & ((xi - b.x).squaredNorm() < cut * cut) &
+                                      !(ci >= 0 && ci == b.clump);
+                    out[len] = b.index;
+                    len += keep ? 1 : 0;
+                }
+            }
+        const int m = int(len - begin);
+        sortRow(buf.data() + begin, m);
+        rowLen[size_t(i)] = m;
+        rowOffset[size_t(i)] = int(begin);
+        rowThread[size_t(i)] = tid;
+    }
+    buf.resize(len);
+}
+}  // namespace
+
+bool NeighborList::rowsDense(const std::vector<Vec3>& x, const std::vector<double>& radius,
+                             const std::vector<int32_t>& clump, double cell) {
+    const int n = int(x.size());
+    DenseGrid g;
+    if (!denseGrid(x, cell, g)) return false;
+    const size_t nCells = g.nCells;
     BuildScratch& sc = scratch_;
     std::vector<int>& cellOf = sc.bucketItems;  // reused: cell of each particle
     std::vector<int>& cellStart = sc.bucketStart;
@@ -143,43 +275,10 @@ bool NeighborList::rowsDense(const std::vector<Vec3>& x, const std::vector<doubl
     items.resize(size_t(n));
     // The particles in cell order (ascending i within a cell), with what the distance test reads, so
     // that the candidates of a row of three cells are one contiguous run of memory: a counting sort,
-    // thread t over its equal share of the particles with its own counts. The cells' starts are the
-    // prefix sum over (cell, thread), so within a cell thread 0's particles come first, then thread
-    // 1's, each ascending: the same order as one thread, for any thread count. The scatter was the
-    // build's largest serial part (cutter scene; docs/performance.md, "Design decisions").
-    auto coord = [](double v, int m) { return std::min(m - 1, std::max(0, int(v))); };
-    auto sortPass = [&](int t, int T) {
-        std::vector<int>& count = sc.counts[size_t(t)];  // this thread's count, then its next slot, per cell
-        count.assign(nCells, 0);
-        const int a = ownedBegin(n, t, T), b = ownedBegin(n, t + 1, T);
-        for (int i = a; i < b; ++i) {
-            const Vec3 c = (x[size_t(i)] - lo) * inv;
-            const int ix = coord(c.x(), nx), iy = coord(c.y(), ny), iz = coord(c.z(), nz);
-            cellOf[size_t(i)] = ix + nx * (iy + ny * iz);
-            count[size_t(cellOf[size_t(i)])]++;
-        }
-#pragma omp barrier
-        // Prefix sum over the cells in T ranges: first each range's total, then its running sums.
-        const size_t c0 = size_t(ownedBegin(int(nCells), t, T)), c1 = size_t(ownedBegin(int(nCells), t + 1, T));
-        int total = 0;
-        for (int u = 0; u < T; ++u)
-            for (size_t c = c0; c < c1; ++c) total += sc.counts[size_t(u)][c];
-        sc.rangeTotal[size_t(t)] = total;
-#pragma omp barrier
-        int run = 0;
-        for (int u = 0; u < t; ++u) run += sc.rangeTotal[size_t(u)];
-        for (size_t c = c0; c < c1; ++c) {
-            cellStart[c] = run;
-            for (int u = 0; u < T; ++u) {
-                const int k = sc.counts[size_t(u)][c];
-                sc.counts[size_t(u)][c] = run;
-                run += k;
-            }
-        }
-#pragma omp barrier
-        for (int i = a; i < b; ++i)
-            items[size_t(count[size_t(cellOf[size_t(i)])]++)] = {x[size_t(i)], radius[size_t(i)], i, clump[size_t(i)]};
-    };
+    // thread t over its equal share of the particles with its own counts (denseCellSort). The cells'
+    // starts are the prefix sum over (cell, thread), so within a cell thread 0's particles come first,
+    // then thread 1's, each ascending: the same order as one thread, for any thread count. The scatter
+    // was the build's largest serial part (cutter scene; docs/performance.md, "Design decisions").
     cellStart[nCells] = n;
     // Below kParallelMin no OpenMP construct is entered (see below); the pass's barriers are then
     // orphaned ones outside any region, which return at once.
@@ -187,66 +286,14 @@ bool NeighborList::rowsDense(const std::vector<Vec3>& x, const std::vector<doubl
     if (sc.counts.size() < size_t(sortThreads)) sc.counts.resize(size_t(sortThreads));
     sc.rangeTotal.resize(size_t(sortThreads));
     if (sortThreads == 1) {
-        sortPass(0, 1);
+        denseCellSort(sc, g, x, radius, clump, 0, 1);
     } else {
 #pragma omp parallel num_threads(sortThreads)
-        sortPass(omp_get_thread_num(), omp_get_num_threads());
+        denseCellSort(sc, g, x, radius, clump, omp_get_thread_num(), omp_get_num_threads());
     }
     sc.prepareRows(n);
-    std::vector<int>& rowLen = sc.rowLen;
-    std::vector<int>& rowOffset = sc.rowOffset;
-    std::vector<int>& rowThread = sc.rowThread;
     std::vector<std::vector<int>>& buffers = sc.buffers;
-    const CellItem* it = items.data();
-    const int* start = cellStart.data();
     const double skin = skin_;
-    // buf's size is its allocated extent, len the part in use: growing it only when a cell row might
-    // not fit (value-initialising the new tail), never shrinking it per row.
-    auto rows = [&](int first, int last, std::vector<int>& buf, int tid) {
-        size_t len = 0;
-        for (int i = first; i < last; ++i) {
-            const Vec3 xi = x[size_t(i)];
-            const double ri = radius[size_t(i)];
-            const int32_t ci = clump[size_t(i)];
-            const int c = cellOf[size_t(i)];
-            const int ix = c % nx, iy = (c / nx) % ny, iz = c / (nx * ny);
-            const int x0 = std::max(ix - 1, 0), x1 = std::min(ix + 1, nx - 1);
-            const size_t begin = len;
-            for (int z = std::max(iz - 1, 0); z <= std::min(iz + 1, nz - 1); ++z)
-                for (int y = std::max(iy - 1, 0); y <= std::min(iy + 1, ny - 1); ++y) {
-                    const int base = nx * (y + ny * z);
-                    const int k0 = start[base + x0], k1 = start[base + x1 + 1];
-                    if (buf.size() < len + size_t(k1 - k0)) buf.resize(2 * (len + size_t(k1 - k0)) + 64);
-                    int* out = buf.data();
-                    for (int k = k0; k < k1; ++k) {
-                        const CellItem& b = it[k];
-                        const double cut = ri + b.radius + skin;
-                        // The same test as the hashed path, without a branch: the candidate is written
-                        // and kept only if it passes.
-                        const bool keep = (b.index > i) & ((xi - b.x).squaredNorm() < cut * cut) &
-                                          !(ci >= 0 && ci == b.clump);
-                        out[len] = b.index;
-                        len += keep ? 1 : 0;
-                    }
-                }
-            // Ascending partners: insertion sort (rows hold a few entries).
-            int* row = buf.data() + begin;
-            const int m = int(len - begin);
-            for (int a = 1; a < m; ++a) {
-                const int v = row[a];
-                int b = a - 1;
-                while (b >= 0 && row[b] > v) {
-                    row[b + 1] = row[b];
-                    --b;
-                }
-                row[b + 1] = v;
-            }
-            rowLen[size_t(i)] = m;
-            rowOffset[size_t(i)] = int(begin);
-            rowThread[size_t(i)] = tid;
-        }
-        buf.resize(len);
-    };
     // Below kParallelMin no OpenMP construct is entered (a serialised region's barriers still cost
     // futex system calls, see force_loop.h). Threads take contiguous shares, balanced by their measured
     // time (buildShares): the two vCPUs of this machine type often do not run at the same speed (two
@@ -254,7 +301,7 @@ bool NeighborList::rowsDense(const std::vector<Vec3>& x, const std::vector<doubl
     // the faster one waited for the slower at every build.
     if (n < kParallelMin) {
         buffers.resize(1);
-        rows(0, n, buffers[0], 0);
+        denseRows(sc, g, x, radius, clump, skin, 0, n, buffers[0], 0);
     } else {
         const int maxThreads = std::max(1, omp_get_max_threads());
         buildShares.prepare(n, maxThreads);
@@ -264,7 +311,8 @@ bool NeighborList::rowsDense(const std::vector<Vec3>& x, const std::vector<doubl
 #pragma omp single
             buffers.resize(size_t(T));
             const double t0 = omp_get_wtime();
-            rows(buildShares.begin(n, t, T), buildShares.begin(n, t + 1, T), buffers[size_t(t)], t);
+            denseRows(sc, g, x, radius, clump, skin, buildShares.begin(n, t, T), buildShares.begin(n, t + 1, T),
+                      buffers[size_t(t)], t);
             if (T == maxThreads) buildShares.addBusy(t, omp_get_wtime() - t0);
         }
         buildShares.rebalance();

@@ -189,77 +189,80 @@ pid_t spawnCase(const std::string& exe, const std::vector<std::string>& args, co
 }  // namespace
 
 namespace {
-int runSweep(const SweepOptions& opt, const MpiSession& mpi) {
-    const auto wall0 = std::chrono::steady_clock::now();
-    const bool root = mpi.rank == 0;
-    const bool talk = !opt.quiet && root;
-    const SweepDef def = loadSweep(opt.sweepPath, opt.overrides);
-    const size_t P = def.parameters.size(), M = def.metrics.size();
+/// The lowest and the highest value of every parameter at once must each give a valid scene: checked
+/// before any case runs, so that a bad range fails the sweep at once rather than half its cases.
+void validateExtremes(const SweepDef& def) {
+    loadScene(def.baseScene, def.sets);
+    for (int side = 0; side < 2; ++side) {
+        std::vector<std::string> s = def.sets;
+        for (const auto& p : def.parameters) {
+            double v = side == 0 ? p.lo : p.hi;
+            if (!p.levels.empty()) {
+                v = p.levels.front();
+                for (double l : p.levels) v = side == 0 ? std::min(v, l) : std::max(v, l);
+            }
+            s.push_back(p.key + "=" + valueText(p, v));
+        }
+        try {
+            loadScene(def.baseScene, s);
+        } catch (const InputError& e) {
+            throw InputError(def.file + ": the " + (side == 0 ? "lowest" : "highest") +
+                             " parameter values give an invalid scene: " + e.what());
+        }
+    }
+}
+
+/// The bed scene of repeats.bed_key (an absolute path); creates OUT/beds.
+std::string repeatBedScene(const SweepDef& def, const std::string& outDir) {
+    // bed_key = particles.N.file.scene: the bed scene as the base scene resolves it.
+    int group = -1;
+    if (std::sscanf(def.bedKey.c_str(), "particles.%d.file.scene", &group) != 1 ||
+        def.bedKey != "particles." + std::to_string(group) + ".file.scene")
+        throw InputError(def.file + " (repeats.bed_key): expected particles.N.file.scene, found '" +
+                         def.bedKey + "'");
+    const Scene s = loadScene(def.baseScene, def.sets);
+    if (group < 0 || size_t(group) >= s.particles.size() || s.particles[size_t(group)].bedScene.empty())
+        throw InputError(def.file + " (repeats.bed_key): particle group " + std::to_string(group) +
+                         " of the base scene does not load a bed scene");
+    const std::string bedScene = fs::absolute(s.particles[size_t(group)].bedScene).lexically_normal().string();
+    ensureDirectory(outDir + "/beds");
+    return bedScene;
+}
+
+/// The override of each repeat ("" without seeds): the seed itself, or with bed_key a bed scene
+/// variant per seed, written into OUT/beds.
+std::vector<std::string> repeatOverrides(const SweepDef& def, const std::string& outDir) {
     const int R = def.repeats();
-
-    const SweepDesign design = makeSweepDesign(def);
-    // ---- validation: the extreme values of every parameter must give a valid scene --------------------
-    if (root) {
-        loadScene(def.baseScene, def.sets);
-        for (int side = 0; side < 2; ++side) {
-            std::vector<std::string> s = def.sets;
-            for (const auto& p : def.parameters) {
-                double v = side == 0 ? p.lo : p.hi;
-                if (!p.levels.empty()) {
-                    v = p.levels.front();
-                    for (double l : p.levels) v = side == 0 ? std::min(v, l) : std::max(v, l);
-                }
-                s.push_back(p.key + "=" + valueText(p, v));
-            }
-            try {
-                loadScene(def.baseScene, s);
-            } catch (const InputError& e) {
-                throw InputError(def.file + ": the " + (side == 0 ? "lowest" : "highest") +
-                                 " parameter values give an invalid scene: " + e.what());
-            }
-        }
-    }
-
-    // ---- cases --------------------------------------------------------------------------------------------
-    ensureDirectory(opt.outDir);
-    ensureDirectory(opt.outDir + "/cases");
     std::vector<std::string> repeatSets(static_cast<size_t>(R));
-    if (!def.seeds.empty()) {
-        std::string bedScene;
-        if (!def.bedKey.empty()) {
-            // bed_key = particles.N.file.scene: the bed scene as the base scene resolves it.
-            int group = -1;
-            if (std::sscanf(def.bedKey.c_str(), "particles.%d.file.scene", &group) != 1 ||
-                def.bedKey != "particles." + std::to_string(group) + ".file.scene")
-                throw InputError(def.file + " (repeats.bed_key): expected particles.N.file.scene, found '" +
-                                 def.bedKey + "'");
-            const Scene s = loadScene(def.baseScene, def.sets);
-            if (group < 0 || size_t(group) >= s.particles.size() || s.particles[size_t(group)].bedScene.empty())
-                throw InputError(def.file + " (repeats.bed_key): particle group " + std::to_string(group) +
-                                 " of the base scene does not load a bed scene");
-            bedScene = fs::absolute(s.particles[size_t(group)].bedScene).lexically_normal().string();
-            ensureDirectory(opt.outDir + "/beds");
-        }
-        for (int r = 0; r < R; ++r) {
-            const std::string seed = std::to_string(def.seeds[size_t(r)]);
-            if (bedScene.empty()) {
-                repeatSets[size_t(r)] = def.seedKey + "=" + seed;
-            } else {
-                // A variant of the bed scene per seed; the bed cache keys it by its content and names it
-                // by the file's stem, so the variant keeps the bed scene's file name (in a folder per seed)
-                // and a seed equal to the bed scene's own finds the bed already cached.
-                ensureDirectory(opt.outDir + "/beds/seed_" + seed);
-                const std::string variant = fs::absolute(opt.outDir + "/beds/seed_" + seed + "/" +
-                                                         fs::path(bedScene).filename().string())
-                                                .lexically_normal()
-                                                .string();
-                writeFileAtomic(variant, "# Bed of repeat " + std::to_string(r) + " of " + def.file +
-                                             " (written by sandbox sweep)\nextends: " + bedScene + "\nset:\n  " +
-                                             def.seedKey + ": " + seed + "\n");
-                repeatSets[size_t(r)] = def.bedKey + "=" + variant;
-            }
+    if (def.seeds.empty()) return repeatSets;
+    const std::string bedScene = def.bedKey.empty() ? std::string() : repeatBedScene(def, outDir);
+    for (int r = 0; r < R; ++r) {
+        const std::string seed = std::to_string(def.seeds[size_t(r)]);
+        if (bedScene.empty()) {
+            repeatSets[size_t(r)] = def.seedKey + "=" + seed;
+        } else {
+            // A variant of the bed scene per seed; the bed cache keys it by its content and names it
+            // by the file's stem, so the variant keeps the bed scene's file name (in a folder per seed)
+            // and a seed equal to the bed scene's own finds the bed already cached.
+            ensureDirectory(outDir + "/beds/seed_" + seed);
+            const std::string variant = fs::absolute(outDir + "/beds/seed_" + seed + "/" +
+                                                     fs::path(bedScene).filename().string())
+                                            .lexically_normal()
+                                            .string();
+            writeFileAtomic(variant, "# Bed of repeat " + std::to_string(r) + " of " + def.file +
+                                         " (written by sandbox sweep)\nextends: " + bedScene + "\nset:\n  " +
+                                         def.seedKey + ": " + seed + "\n");
+            repeatSets[size_t(r)] = def.bedKey + "=" + variant;
         }
     }
+    return repeatSets;
+}
+
+/// Every case in sweep order (point-major, then repeat) with its folder and overrides.
+std::vector<Case> makeCases(const SweepDef& def, const SweepDesign& design,
+                            const std::vector<std::string>& repeatSets, const std::string& outDir) {
+    const size_t P = def.parameters.size();
+    const int R = def.repeats();
     std::vector<Case> cases;
     for (size_t j = 0; j < design.values.size(); ++j)
         for (int r = 0; r < R; ++r) {
@@ -268,27 +271,18 @@ int runSweep(const SweepOptions& opt, const MpiSession& mpi) {
             c.point = int(j);
             c.repeat = r;
             c.name = caseName(c.index, c.point, r);
-            c.dir = opt.outDir + "/cases/" + c.name;
+            c.dir = outDir + "/cases/" + c.name;
             c.overrides = def.sets;
             for (size_t i = 0; i < P; ++i)
                 c.overrides.push_back(def.parameters[i].key + "=" + valueText(def.parameters[i], design.values[j][i]));
             if (!repeatSets[size_t(r)].empty()) c.overrides.push_back(repeatSets[size_t(r)]);
             cases.push_back(c);
         }
-    if (opt.listOnly) {
-        if (root)
-            for (const Case& c : cases) {
-                std::printf("%s", c.name.c_str());
-                for (const auto& o : c.overrides) std::printf(" --set %s", o.c_str());
-                std::printf("\n");
-            }
-        return 0;
-    }
-    if (talk)
-        std::fprintf(stderr, "[sweep] %s: %s, %zu parameters, %zu design points x %d repeats = %zu cases, %d ranks x -j %d\n",
-                     def.file.c_str(), methodName(def.method), P, design.values.size(), R, cases.size(), mpi.size, opt.jobs);
+    return cases;
+}
 
-    // ---- run this rank's cases ---------------------------------------------------------------------------
+/// The `sandbox` binary the cases run: --sandbox-exe, else this process's own.
+std::string sandboxExecutable(const SweepOptions& opt) {
     std::string exe = opt.sandboxExe;
     if (exe.empty()) {
         char b[4096];
@@ -296,11 +290,19 @@ int runSweep(const SweepOptions& opt, const MpiSession& mpi) {
         if (n <= 0) throw std::runtime_error("cannot find the sandbox executable (/proc/self/exe)");
         exe.assign(b, size_t(n));
     }
-    std::vector<CaseResult> results(cases.size());
-    struct Job {
-        size_t k;
-        bool resume;
-    };
+    return exe;
+}
+
+struct Job {
+    size_t k;
+    bool resume;
+};
+
+/// This rank's cases that are not finished yet (marking the finished ones in results), in case order.
+/// A case without a folder gets one with its case.json; one whose case.json names other overrides is
+/// an error.
+std::vector<Job> pendingCases(const SweepDef& def, const std::vector<Case>& cases, const MpiSession& mpi,
+                              std::vector<CaseResult>& results) {
     std::vector<Job> todo;
     for (size_t k = 0; k < cases.size(); ++k) {
         if (int(k % size_t(mpi.size)) != mpi.rank) continue;
@@ -331,7 +333,43 @@ int runSweep(const SweepOptions& opt, const MpiSession& mpi) {
         if (finished) results[k].state = 0;
         else todo.push_back({k, resume});
     }
+    return todo;
+}
 
+/// " RANK" in the progress lines of a sweep over several ranks, else "".
+std::string rankTag(const MpiSession& mpi) { return mpi.size > 1 ? " " + std::to_string(mpi.rank) : ""; }
+
+/// Starts the child `sandbox run` of a job.
+pid_t startCase(const SweepOptions& opt, const SweepDef& def, const std::string& exe, const Case& c, const Job& job,
+                const MpiSession& mpi) {
+    std::vector<std::string> args = {"run", def.baseScene, "-o", c.dir};
+    for (const auto& o : c.overrides) { args.push_back("--set"); args.push_back(o); }
+    if (job.resume) args.push_back("--resume");
+    const pid_t pid = spawnCase(exe, args, c.dir + "/run.log", job.resume, def.caseThreads);
+    if (!opt.quiet)
+        std::fprintf(stderr, "[sweep%s] start %s%s\n", rankTag(mpi).c_str(), c.name.c_str(),
+                     job.resume ? " (resuming)" : "");
+    return pid;
+}
+
+/// Records how a child ended (its waitpid status) in res.
+void recordCaseExit(const Case& c, int status, CaseResult& res) {
+    res.exitCode = WIFEXITED(status) ? WEXITSTATUS(status) : 128 + (WIFSIGNALED(status) ? WTERMSIG(status) : 0);
+    if (res.exitCode == 0) {
+        res.state = 0;
+    } else if (gSweepSignal) {
+        res.state = 2;  // interrupted: resumes next time
+    } else {
+        res.state = 1;
+        res.message = lastLine(c.dir + "/run.log");
+    }
+}
+
+/// Runs the pending cases, up to -j children at once (and at most --max-cases started); SIGINT and
+/// SIGTERM stop starting new ones and are passed on to the running ones, which save a restart and stop.
+/// Returns 130 when interrupted, else 0.
+int runCasePool(const SweepOptions& opt, const SweepDef& def, const std::string& exe, const std::vector<Case>& cases,
+                const std::vector<Job>& todo, const MpiSession& mpi, std::vector<CaseResult>& results) {
     struct sigaction sa {}, oldInt {}, oldTerm {};
     sa.sa_handler = onSweepSignal;  // no SA_RESTART: waitpid returns EINTR on a signal
     sigemptyset(&sa.sa_mask);
@@ -347,16 +385,9 @@ int runSweep(const SweepOptions& opt, const MpiSession& mpi) {
         while (!gSweepSignal && next < todo.size() && int(running.size()) < std::max(opt.jobs, 1) &&
                (opt.maxCases <= 0 || started < opt.maxCases)) {
             const Job& job = todo[next++];
-            const Case& c = cases[job.k];
-            std::vector<std::string> args = {"run", def.baseScene, "-o", c.dir};
-            for (const auto& o : c.overrides) { args.push_back("--set"); args.push_back(o); }
-            if (job.resume) args.push_back("--resume");
-            const pid_t pid = spawnCase(exe, args, c.dir + "/run.log", job.resume, def.caseThreads);
+            const pid_t pid = startCase(opt, def, exe, cases[job.k], job, mpi);
             running[pid] = {job.k, std::chrono::steady_clock::now()};
             ++started;
-            if (!opt.quiet)
-                std::fprintf(stderr, "[sweep%s] start %s%s\n", mpi.size > 1 ? (" " + std::to_string(mpi.rank)).c_str() : "",
-                             c.name.c_str(), job.resume ? " (resuming)" : "");
         }
         if (running.empty()) break;  // stopped by maxCases or a signal with nothing left running
         int status = 0;
@@ -377,26 +408,23 @@ int runSweep(const SweepOptions& opt, const MpiSession& mpi) {
         res.wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - it->second.second).count();
         running.erase(it);
         ++done;
-        res.exitCode = WIFEXITED(status) ? WEXITSTATUS(status) : 128 + (WIFSIGNALED(status) ? WTERMSIG(status) : 0);
-        if (res.exitCode == 0) {
-            res.state = 0;
-        } else if (gSweepSignal) {
-            res.state = 2;  // interrupted: resumes next time
-        } else {
-            res.state = 1;
-            res.message = lastLine(cases[k].dir + "/run.log");
-        }
+        recordCaseExit(cases[k], status, res);
         if (!opt.quiet)
-            std::fprintf(stderr, "[sweep%s] %s %s (%.1f s) [%d/%zu]%s%s\n",
-                         mpi.size > 1 ? (" " + std::to_string(mpi.rank)).c_str() : "", cases[k].name.c_str(),
+            std::fprintf(stderr, "[sweep%s] %s %s (%.1f s) [%d/%zu]%s%s\n", rankTag(mpi).c_str(),
+                         cases[k].name.c_str(),
                          res.state == 0 ? "done" : res.state == 1 ? "FAILED" : "interrupted", res.wall, done, owned,
                          res.message.empty() ? "" : ": ", res.message.c_str());
     }
     sigaction(SIGINT, &oldInt, nullptr);
     sigaction(SIGTERM, &oldTerm, nullptr);
     if (gSweepSignal) exitCode = 130;
+    return exitCode;
+}
 
-    // ---- this rank's metric values -------------------------------------------------------------------------
+/// The metric values of this rank's finished cases, from their metrics.json; a metric that cannot be
+/// read marks its case state 3.
+void readMetricValues(const SweepDef& def, const std::vector<Case>& cases, const MpiSession& mpi,
+                      std::vector<CaseResult>& results) {
     for (size_t k = 0; k < cases.size(); ++k) {
         if (int(k % size_t(mpi.size)) != mpi.rank || results[k].state != 0) continue;
         CaseResult& res = results[k];
@@ -410,8 +438,13 @@ int runSweep(const SweepOptions& opt, const MpiSession& mpi) {
             }
         }
     }
+}
 
-    // ---- gather on rank 0: [index, state, exit code, ran now, wall, values...] per case ---------------------
+/// Gathers every rank's results on rank 0: [index, state, exit code, ran now, wall, values...] per case,
+/// and the largest exit code into exitCode on every rank. A single rank has nothing to gather.
+void gatherResults(const MpiSession& mpi, size_t M, const std::vector<Case>& cases, std::vector<CaseResult>& results,
+                   int& exitCode) {
+    const bool root = mpi.rank == 0;
     const size_t rec = 5 + M;
     std::vector<double> mine;
     for (size_t k = 0; k < cases.size(); ++k) {
@@ -434,7 +467,7 @@ int runSweep(const SweepOptions& opt, const MpiSession& mpi) {
         int anyStop = exitCode;
         MPI_Allreduce(&exitCode, &anyStop, 1, MPI_INT, MPI_MAX, MPI_COMM_WORLD);
         exitCode = anyStop;
-        if (!root) return exitCode;
+        if (!root) return;
         for (size_t o = 0; o + rec <= all.size(); o += rec) {
             const size_t k = size_t(all[o]);
             CaseResult& r = results[k];
@@ -447,46 +480,53 @@ int runSweep(const SweepOptions& opt, const MpiSession& mpi) {
             if (r.state == 3) r.message = "a metric is missing from metrics.json (see run.log)";
         }
     }
+}
 
+/// The cases' counts over all ranks.
+struct CaseTally {
     int ranNow = 0, failed = 0, notRun = 0;
     double caseWall = 0;
-    for (const auto& r : results) {
-        ranNow += r.ranNow;
-        caseWall += r.wall;
-        failed += r.state == 1 || r.state == 3;
-        notRun += r.state == 2;
-    }
-    const double sweepWall = std::chrono::duration<double>(std::chrono::steady_clock::now() - wall0).count();
-    {
-        Json log = Json::object();
-        log["wall_time_s"] = sweepWall;
-        log["case_wall_time_sum_s"] = caseWall;
-        log["ranks"] = int64_t(mpi.size);
-        log["jobs_per_rank"] = int64_t(opt.jobs);
-        log["case_threads"] = int64_t(def.caseThreads);
-        log["cases"] = int64_t(cases.size());
-        log["ran_now"] = int64_t(ranNow);
-        log["failed"] = int64_t(failed);
-        log["not_run"] = int64_t(notRun);
-        Json per = Json::array();
-        for (size_t k = 0; k < cases.size(); ++k)
-            if (results[k].ranNow) {
-                Json c = Json::object();
-                c["case"] = cases[k].name;
-                c["wall_time_s"] = results[k].wall;
-                c["exit_code"] = int64_t(results[k].exitCode);
-                per.push_back(c);
-            }
-        log["ran"] = per;
-        writeFileAtomic(opt.outDir + "/sweep_log.json", dumpJson(log) + "\n");
-    }
-    if (exitCode == 130 || notRun > 0) {
-        if (talk)
-            std::fprintf(stderr, "[sweep] %d of %zu cases not run yet (%s); run the same command again to continue\n",
-                         notRun, cases.size(), exitCode == 130 ? "interrupted" : "stopped by --max-cases");
-        return exitCode == 130 ? 130 : 3;
-    }
+};
 
+CaseTally tallyCases(const std::vector<CaseResult>& results) {
+    CaseTally t;
+    for (const auto& r : results) {
+        t.ranNow += r.ranNow;
+        t.caseWall += r.wall;
+        t.failed += r.state == 1 || r.state == 3;
+        t.notRun += r.state == 2;
+    }
+    return t;
+}
+
+/// OUT/sweep_log.json: the timings, which the analysis files leave out so that they do not depend on them.
+void writeSweepLog(const SweepOptions& opt, const SweepDef& def, const MpiSession& mpi, const std::vector<Case>& cases,
+                   const std::vector<CaseResult>& results, const CaseTally& tally, double sweepWall) {
+    Json log = Json::object();
+    log["wall_time_s"] = sweepWall;
+    log["case_wall_time_sum_s"] = tally.caseWall;
+    log["ranks"] = int64_t(mpi.size);
+    log["jobs_per_rank"] = int64_t(opt.jobs);
+    log["case_threads"] = int64_t(def.caseThreads);
+    log["cases"] = int64_t(cases.size());
+    log["ran_now"] = int64_t(tally.ranNow);
+    log["failed"] = int64_t(tally.failed);
+    log["not_run"] = int64_t(tally.notRun);
+    Json per = Json::array();
+    for (size_t k = 0; k < cases.size(); ++k)
+        if (results[k].ranNow) {
+            Json c = Json::object();
+            c["case"] = cases[k].name;
+            c["wall_time_s"] = results[k].wall;
+            c["exit_code"] = int64_t(results[k].exitCode);
+            per.push_back(c);
+        }
+    log["ran"] = per;
+    writeFileAtomic(opt.outDir + "/sweep_log.json", dumpJson(log) + "\n");
+}
+
+/// The cases as the analysis sees them.
+std::vector<SweepCaseOutcome> caseOutcomes(const std::vector<Case>& cases, const std::vector<CaseResult>& results) {
     std::vector<SweepCaseOutcome> outcomes;
     for (size_t k = 0; k < cases.size(); ++k) {
         SweepCaseOutcome o;
@@ -499,15 +539,63 @@ int runSweep(const SweepOptions& opt, const MpiSession& mpi) {
         o.values = results[k].values;
         outcomes.push_back(o);
     }
-    const auto order = writeSweepReport(def, design, outcomes, opt.outDir);
+    return outcomes;
+}
+
+int runSweep(const SweepOptions& opt, const MpiSession& mpi) {
+    const auto wall0 = std::chrono::steady_clock::now();
+    const bool root = mpi.rank == 0;
+    const bool talk = !opt.quiet && root;
+    const SweepDef def = loadSweep(opt.sweepPath, opt.overrides);
+    const size_t P = def.parameters.size(), M = def.metrics.size();
+    const int R = def.repeats();
+
+    const SweepDesign design = makeSweepDesign(def);
+    if (root) validateExtremes(def);
+
+    ensureDirectory(opt.outDir);
+    ensureDirectory(opt.outDir + "/cases");
+    const std::vector<Case> cases = makeCases(def, design, repeatOverrides(def, opt.outDir), opt.outDir);
+    if (opt.listOnly) {
+        if (root)
+            for (const Case& c : cases) {
+                std::printf("%s", c.name.c_str());
+                for (const auto& o : c.overrides) std::printf(" --set %s", o.c_str());
+                std::printf("\n");
+            }
+        return 0;
+    }
+    if (talk)
+        std::fprintf(stderr, "[sweep] %s: %s, %zu parameters, %zu design points x %d repeats = %zu cases, %d ranks x -j %d\n",
+                     def.file.c_str(), methodName(def.method), P, design.values.size(), R, cases.size(), mpi.size, opt.jobs);
+
+    const std::string exe = sandboxExecutable(opt);
+    std::vector<CaseResult> results(cases.size());
+    const std::vector<Job> todo = pendingCases(def, cases, mpi, results);
+    int exitCode = runCasePool(opt, def, exe, cases, todo, mpi, results);
+    readMetricValues(def, cases, mpi, results);
+    gatherResults(mpi, M, cases, results, exitCode);
+    if (!root) return exitCode;
+
+    const CaseTally tally = tallyCases(results);
+    const double sweepWall = std::chrono::duration<double>(std::chrono::steady_clock::now() - wall0).count();
+    writeSweepLog(opt, def, mpi, cases, results, tally, sweepWall);
+    if (exitCode == 130 || tally.notRun > 0) {
+        if (talk)
+            std::fprintf(stderr, "[sweep] %d of %zu cases not run yet (%s); run the same command again to continue\n",
+                         tally.notRun, cases.size(), exitCode == 130 ? "interrupted" : "stopped by --max-cases");
+        return exitCode == 130 ? 130 : 3;
+    }
+
+    const auto order = writeSweepReport(def, design, caseOutcomes(cases, results), opt.outDir);
     if (opt.plots) {
         if (const std::string bad = runPlotScript("plot_sensitivity.py", {opt.outDir}, opt.quiet); !bad.empty())
             std::fprintf(stderr, "[sweep] warning: plotting failed; sensitivity.md and .json are complete. Run: %s\n",
                          bad.c_str());
     }
     if (talk) {
-        std::fprintf(stderr, "[sweep] %zu cases (%d run now, %d failed) in %.1f s; ranking:", cases.size(), ranNow, failed,
-                     sweepWall);
+        std::fprintf(stderr, "[sweep] %zu cases (%d run now, %d failed) in %.1f s; ranking:", cases.size(),
+                     tally.ranNow, tally.failed, sweepWall);
         for (const auto& [name, score] : order) std::fprintf(stderr, " %s %.2f", name.c_str(), score);
         std::fprintf(stderr, "\n[sweep] report: %s/sensitivity.md\n", opt.outDir.c_str());
     }

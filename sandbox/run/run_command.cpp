@@ -297,193 +297,272 @@ void plotMetrics(const std::string& outDir, bool quiet) {
                              "Install python3-matplotlib (tools/setup_deps.sh) and run: %s\n",
                      failed.c_str());
 }
-}  // namespace
 
-int runScene(const RunOptions& opt) {
-    const auto wall0 = std::chrono::steady_clock::now();
+/// The scene of a run, its beds prepared (run, or found in the bed cache).
+Scene preparedScene(const RunOptions& opt) {
     Scene scene = loadScene(opt.scenePath, opt.overrides);
     prepareBeds(scene, runBedScene, opt.quiet);
-    Simulation sim(scene);
-    World& w = sim.world();
-    Outputs out(sim, opt);
-    std::unique_ptr<Experiment> exp = makeExperiment(sim);
-    std::unique_ptr<FlowMetrics> metrics;
-    if (scene.metrics.enabled) metrics = std::make_unique<FlowMetrics>(w, scene.metrics);
-    std::unique_ptr<FrameRecorder> frames;
-    if (!scene.cameras.empty()) frames = std::make_unique<FrameRecorder>(scene.cameras, w, opt.outDir, scene.output.frameStates);
-    const std::string restartDir = opt.outDir + "/restart";
+    return scene;
+}
 
-    std::string resumeCmd = "build/sandbox run " + opt.scenePath + " -o " + opt.outDir;
-    for (const auto& o : opt.overrides) resumeCmd += " --set " + o;
-    resumeCmd += " --resume";
+/// How the step loop ended.
+struct LoopEnd {
+    int exitCode = 0;
+    std::string status = "complete";
+    long long firstStep = 0;  ///< the step the loop started at (a resumed run's restart step)
+    double loopWall = 0;      ///< wall time of the loop [s]
+};
 
-    double settleTime = 0;
-    long long resumedFrom = -1;
-    if (opt.resume) {
-        const std::string r = latestRestart(restartDir);
+/// One `sandbox run`: the scene, its simulation and the observers, built in this order (and destroyed in
+/// the reverse order), with the state a restart carries besides the simulation's.
+class SceneRun {
+public:
+    explicit SceneRun(const RunOptions& opt)
+        : opt_(opt), wall0_(std::chrono::steady_clock::now()), scene_(preparedScene(opt)), sim_(scene_),
+          w_(sim_.world()), out_(sim_, opt), exp_(makeExperiment(sim_)), restartDir_(opt.outDir + "/restart") {
+        if (scene_.metrics.enabled) metrics_ = std::make_unique<FlowMetrics>(w_, scene_.metrics);
+        if (!scene_.cameras.empty())
+            frames_ = std::make_unique<FrameRecorder>(scene_.cameras, w_, opt.outDir, scene_.output.frameStates);
+    }
+
+    /// Continues from the newest restart file in OUT/restart.
+    void resume() {
+        const std::string r = latestRestart(restartDir_);
         if (r.empty())
-            throw InputError("--resume: no restart file in '" + restartDir + "' (run without --resume to start)");
-        const auto parts = splitBlob(sim.loadRestart(r));
+            throw InputError("--resume: no restart file in '" + restartDir_ + "' (run without --resume to start)");
+        const auto parts = splitBlob(sim_.loadRestart(r));
         if (parts.size() != 5)
             throw InputError("restart file '" + r + "': its observer state has " + std::to_string(parts.size()) +
                              " parts, this version writes 5 (written by another version of rasp-dem?); "
                              "run again without --resume");
-        out.loadState(parts[0]);
-        if (exp) exp->loadState(parts[1]);
-        if (metrics) metrics->loadState(parts[3]);
-        if (frames) frames->loadState(parts[4]);
-        std::memcpy(&settleTime, parts[2].data(), std::min(parts[2].size(), sizeof settleTime));
-        resumedFrom = w.step;
-        out.start(true, w.time, w.step);
-        if (!opt.quiet) std::fprintf(stderr, "[run] resumed from %s (step %lld, t = %.6g s)\n", r.c_str(), w.step, w.time);
-    } else {
-        if (scene.settle.enabled) {
-            if (!opt.quiet) std::fprintf(stderr, "[run] settling %zu particles...\n", w.size());
-            auto last = std::chrono::steady_clock::now();
-            const double threshold = scene.settle.kineticEnergyPerParticle;
-            settleTime = sim.settle([&](double t, double ke) {
-                const auto now = std::chrono::steady_clock::now();
-                if (opt.quiet || std::chrono::duration<double>(now - last).count() < scene.output.progressInterval) return;
-                last = now;
-                std::fprintf(stderr, "[run] settling: t = %.4e s  kinetic energy per particle %.3e J (target %.3e J)\n",
-                             t, ke, threshold);
-            });
-            if (!opt.quiet) std::fprintf(stderr, "[run] settled after %.4g s of simulated time\n", settleTime);
+        out_.loadState(parts[0]);
+        if (exp_) exp_->loadState(parts[1]);
+        if (metrics_) metrics_->loadState(parts[3]);
+        if (frames_) frames_->loadState(parts[4]);
+        std::memcpy(&settleTime_, parts[2].data(), std::min(parts[2].size(), sizeof settleTime_));
+        resumedFrom_ = w_.step;
+        out_.start(true, w_.time, w_.step);
+        if (!opt_.quiet) std::fprintf(stderr, "[run] resumed from %s (step %lld, t = %.6g s)\n", r.c_str(), w_.step, w_.time);
+    }
+
+    /// Settles (if the scene asks) or prepares the simulation, and starts every output afresh.
+    void startFresh() {
+        if (scene_.settle.enabled) {
+            settle();
         } else {
-            sim.prepare();
+            sim_.prepare();
         }
         // A fresh run replaces an earlier run's series and restarts in OUT (a stale restart with a later
         // step would otherwise be picked by a later --resume).
-        removeOwnFiles(restartDir, "restart_", ".bin");
-        removeOwnFiles(opt.outDir + "/vtk", "", ".vtp");
-        out.start(false, 0.0, 0);
-        out.initialOutput();
-        if (metrics) metrics->start(w);
-        if (frames) frames->start(w);
+        removeOwnFiles(restartDir_, "restart_", ".bin");
+        removeOwnFiles(opt_.outDir + "/vtk", "", ".vtp");
+        out_.start(false, 0.0, 0);
+        out_.initialOutput();
+        if (metrics_) metrics_->start(w_);
+        if (frames_) frames_->start(w_);
     }
 
-    auto saveRestart = [&]() {
-        const std::string name = restartDir + "/restart_" + stepName(w.step) + ".bin";
-        const std::string settleBlob(reinterpret_cast<const char*>(&settleTime), sizeof settleTime);
-        sim.saveRestart(name, joinBlob({out.saveState(), exp ? exp->saveState() : std::string(), settleBlob,
-                                        metrics ? metrics->saveState() : std::string(),
-                                        frames ? frames->saveState() : std::string()}));
-        // Keep the newest two restart files.
-        const std::vector<std::string> all = listOwnFiles(restartDir, "restart_", ".bin");
-        for (size_t k = 0; k + 2 < all.size(); ++k) std::remove((restartDir + "/" + all[k]).c_str());
-    };
-
-    std::signal(SIGINT, onSignal);
-    std::signal(SIGTERM, onSignal);
-    const long long total = sim.stepsTotal();
-    const long long firstStep = w.step;
-    const auto loop0 = std::chrono::steady_clock::now();
-    auto lastProgress = loop0;
-    int exitCode = 0;
-    std::string status = "complete";
-    while (w.step < total) {
-        sim.step();
-        if (exp) exp->afterStep(sim);
-        if (metrics) metrics->afterStep(w);
-        if (frames) frames->afterStep(w);
-        const bool expDone = exp && exp->endsRunWhenFinished() && exp->finished();
-        out.afterStep();
-        if (expDone) {
-            status = "complete (experiment finished)";
-            break;
-        }
-        if (out.restartDue(w.step) && w.step < total) saveRestart();
-        const auto now = std::chrono::steady_clock::now();
-        const double sinceProgress = std::chrono::duration<double>(now - lastProgress).count();
-        if (sinceProgress >= scene.output.progressInterval || gStopSignal) {
-            lastProgress = now;
-            // A blown-up state would only waste the rest of the run: stop with a clear message.
-            for (size_t i = 0; i < w.size(); ++i)
-                if (!w.x[i].allFinite() || !w.v[i].allFinite()) {
-                    std::ostringstream m;
-                    m << "simulation became unstable at step " << w.step << " (t = " << w.time << " s): particle " << i
-                      << " has a non-finite state; reduce time.dt or check overlaps in the initial state";
-                    throw std::runtime_error(m.str());
-                }
-            if (!opt.quiet) {
-                const double el = std::chrono::duration<double>(now - loop0).count();
-                const double done = double(w.step - firstStep);
-                const double rate = done * double(w.size()) / std::max(el, 1e-9);
-                const double eta = el / std::max(done, 1.0) * double(total - w.step);
-                const std::string cut = metrics ? "  cuttings " + std::to_string(metrics->cuttings().size()) : "";
-                std::fprintf(stderr, "[run] step %lld/%lld (%5.1f%%)  t = %.4e s  %.3e particle-steps/s%s  ETA %s\n",
-                             w.step, total, 100.0 * double(w.step) / double(total), w.time, rate, cut.c_str(),
-                             hms(eta).c_str());
+    /// Steps to the end of the run, until the experiment ends it, or until SIGINT/SIGTERM (then a restart
+    /// is saved and the exit code is 130).
+    LoopEnd stepLoop() {
+        const std::string resumeCmd = resumeCommand();
+        std::signal(SIGINT, onSignal);
+        std::signal(SIGTERM, onSignal);
+        const long long total = sim_.stepsTotal();
+        LoopEnd end;
+        end.firstStep = w_.step;
+        const auto loop0 = std::chrono::steady_clock::now();
+        auto lastProgress = loop0;
+        while (w_.step < total) {
+            sim_.step();
+            if (exp_) exp_->afterStep(sim_);
+            if (metrics_) metrics_->afterStep(w_);
+            if (frames_) frames_->afterStep(w_);
+            const bool expDone = exp_ && exp_->endsRunWhenFinished() && exp_->finished();
+            out_.afterStep();
+            if (expDone) {
+                end.status = "complete (experiment finished)";
+                break;
+            }
+            if (out_.restartDue(w_.step) && w_.step < total) saveRestart();
+            const auto now = std::chrono::steady_clock::now();
+            const double sinceProgress = std::chrono::duration<double>(now - lastProgress).count();
+            if (sinceProgress >= scene_.output.progressInterval || gStopSignal) {
+                lastProgress = now;
+                stopIfUnstable();
+                if (!opt_.quiet) printProgress(std::chrono::duration<double>(now - loop0).count(), end.firstStep, total);
+            }
+            if (gStopSignal) {
+                saveRestart();
+                std::fprintf(stderr, "[run] interrupted at step %lld (t = %.6g s); outputs so far are complete.\n"
+                                     "[run] resume with: %s\n", w_.step, w_.time, resumeCmd.c_str());
+                end.exitCode = 130;
+                end.status = "interrupted";
+                break;
             }
         }
-        if (gStopSignal) {
-            saveRestart();
-            std::fprintf(stderr, "[run] interrupted at step %lld (t = %.6g s); outputs so far are complete.\n"
-                                 "[run] resume with: %s\n", w.step, w.time, resumeCmd.c_str());
-            exitCode = 130;
-            status = "interrupted";
-            break;
-        }
+        end.loopWall = std::chrono::duration<double>(std::chrono::steady_clock::now() - loop0).count();
+        return end;
     }
-    const double loopWall = std::chrono::duration<double>(std::chrono::steady_clock::now() - loop0).count();
-    const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - wall0).count();
-    if (exitCode == 0) {
+
+    /// The outputs of a run that reached its end.
+    void finalOutputs() {
         // Restart first: it holds the observers' state as a continued run needs it, before the final
         // output below resets the load accumulators.
         saveRestart();
-        out.finalOutput();
-        out.writeFinalCsv();
-        if (metrics) {
-            metrics->write(w, scene.name, opt.outDir);
-            if (scene.output.plots) plotMetrics(opt.outDir, opt.quiet);
+        out_.finalOutput();
+        out_.writeFinalCsv();
+        if (metrics_) {
+            metrics_->write(w_, scene_.name, opt_.outDir);
+            if (scene_.output.plots) plotMetrics(opt_.outDir, opt_.quiet);
         }
-        if (frames) frames->encodeVideos(opt.quiet);
+        if (frames_) frames_->encodeVideos(opt_.quiet);
     }
 
-    const TimeStepLimits lim = computeTimeStepLimits(scene, w);
-    Json j = Json::object();
-    j["scene"] = scene.file;
-    j["name"] = scene.name;
-    j["status"] = status;
-    j["git_version"] = gitVersion();
-    j["contact_model"] = scene.contactModel;
-    j["particles"] = int64_t(w.size());
-    j["clumps"] = int64_t(w.clumps.size());
-    j["tools"] = int64_t(w.tools.size());
-    j["dt"] = w.dt;
-    j["steps"] = int64_t(w.step);
-    j["steps_this_run"] = int64_t(w.step - firstStep);
-    j["simulated_time"] = w.time;
-    j["settle_time"] = settleTime;
-    if (resumedFrom >= 0) j["resumed_from_step"] = int64_t(resumedFrom);
-    j["threads"] = int64_t(omp_get_max_threads());
-    j["wall_time_s"] = wall;
-    j["step_loop_wall_time_s"] = loopWall;
-    j["particle_steps_per_second"] = double(w.step - firstStep) * double(w.size()) / std::max(loopWall, 1e-9);
-    j["peak_memory_mib"] = int64_t(peakRssMiB());
-    j["neighbor_list_builds"] = int64_t(sim.neighbors().builds);
-    if (frames) {
-        j["frames"]["written"] = int64_t(frames->framesWritten());
-        j["frames"]["render_wall_time_s"] = frames->renderSeconds();
-        j["frames"]["share_of_step_loop"] = frames->renderSeconds() / std::max(loopWall, 1e-9);
+    /// OUT/summary.json; wall is the run's wall time up to the end of the step loop [s]. Returns its
+    /// particle-steps per second.
+    double writeSummary(const LoopEnd& end, double wall) const {
+        Json j = summary(end, wall);
+        writeFileAtomic(opt_.outDir + "/summary.json", dumpJson(j) + "\n");
+        return j["particle_steps_per_second"].get<double>();
     }
-    j["kinetic_energy"] = sim.kineticEnergy();
-    j["timestep"]["rayleigh_time"] = lim.rayleigh;
-    j["timestep"]["hertz_contact_time"] = lim.hertz < 1e300 ? Json(lim.hertz) : Json(nullptr);
-    j["timestep"]["impact_speed"] = lim.impactSpeed;
-    j["timestep"]["safe_dt"] = lim.safeDt;
-    if (exp) {
-        Json e = Json::object();
-        e["kind"] = exp->kind();
-        for (const auto& [k, v] : exp->results()) e[k] = v;
-        j["experiment"] = e;
+
+    double secondsSinceStart() const {
+        return std::chrono::duration<double>(std::chrono::steady_clock::now() - wall0_).count();
     }
-    writeFileAtomic(opt.outDir + "/summary.json", dumpJson(j) + "\n");
-    if (!opt.quiet && exitCode == 0)
+    const World& world() const { return w_; }
+
+private:
+    void settle() {
+        if (!opt_.quiet) std::fprintf(stderr, "[run] settling %zu particles...\n", w_.size());
+        auto last = std::chrono::steady_clock::now();
+        const double threshold = scene_.settle.kineticEnergyPerParticle;
+        settleTime_ = sim_.settle([&](double t, double ke) {
+            const auto now = std::chrono::steady_clock::now();
+            if (opt_.quiet || std::chrono::duration<double>(now - last).count() < scene_.output.progressInterval) return;
+            last = now;
+            std::fprintf(stderr, "[run] settling: t = %.4e s  kinetic energy per particle %.3e J (target %.3e J)\n",
+                         t, ke, threshold);
+        });
+        if (!opt_.quiet) std::fprintf(stderr, "[run] settled after %.4g s of simulated time\n", settleTime_);
+    }
+
+    std::string resumeCommand() const {
+        std::string resumeCmd = "build/sandbox run " + opt_.scenePath + " -o " + opt_.outDir;
+        for (const auto& o : opt_.overrides) resumeCmd += " --set " + o;
+        resumeCmd += " --resume";
+        return resumeCmd;
+    }
+
+    void saveRestart() {
+        const std::string name = restartDir_ + "/restart_" + stepName(w_.step) + ".bin";
+        const std::string settleBlob(reinterpret_cast<const char*>(&settleTime_), sizeof settleTime_);
+        sim_.saveRestart(name, joinBlob({out_.saveState(), exp_ ? exp_->saveState() : std::string(), settleBlob,
+                                         metrics_ ? metrics_->saveState() : std::string(),
+                                         frames_ ? frames_->saveState() : std::string()}));
+        // Keep the newest two restart files.
+        const std::vector<std::string> all = listOwnFiles(restartDir_, "restart_", ".bin");
+        for (size_t k = 0; k + 2 < all.size(); ++k) std::remove((restartDir_ + "/" + all[k]).c_str());
+    }
+
+    /// A blown-up state would only waste the rest of the run: stop with a clear message.
+    void stopIfUnstable() const {
+        for (size_t i = 0; i < w_.size(); ++i)
+            if (!w_.x[i].allFinite() || !w_.v[i].allFinite()) {
+                std::ostringstream m;
+                m << "simulation became unstable at step " << w_.step << " (t = " << w_.time << " s): particle " << i
+                  << " has a non-finite state; reduce time.dt or check overlaps in the initial state";
+                throw std::runtime_error(m.str());
+            }
+    }
+
+    /// el: wall time of the loop so far [s].
+    void printProgress(double el, long long firstStep, long long total) const {
+        const double done = double(w_.step - firstStep);
+        const double rate = done * double(w_.size()) / std::max(el, 1e-9);
+        const double eta = el / std::max(done, 1.0) * double(total - w_.step);
+        const std::string cut = metrics_ ? "  cuttings " + std::to_string(metrics_->cuttings().size()) : "";
+        std::fprintf(stderr, "[run] step %lld/%lld (%5.1f%%)  t = %.4e s  %.3e particle-steps/s%s  ETA %s\n",
+                     w_.step, total, 100.0 * double(w_.step) / double(total), w_.time, rate, cut.c_str(),
+                     hms(eta).c_str());
+    }
+
+    Json summary(const LoopEnd& end, double wall) const {
+        const double loopWall = end.loopWall;
+        const long long firstStep = end.firstStep;
+        const TimeStepLimits lim = computeTimeStepLimits(scene_, w_);
+        Json j = Json::object();
+        j["scene"] = scene_.file;
+        j["name"] = scene_.name;
+        j["status"] = end.status;
+        j["git_version"] = gitVersion();
+        j["contact_model"] = scene_.contactModel;
+        j["particles"] = int64_t(w_.size());
+        j["clumps"] = int64_t(w_.clumps.size());
+        j["tools"] = int64_t(w_.tools.size());
+        j["dt"] = w_.dt;
+        j["steps"] = int64_t(w_.step);
+        j["steps_this_run"] = int64_t(w_.step - firstStep);
+        j["simulated_time"] = w_.time;
+        j["settle_time"] = settleTime_;
+        if (resumedFrom_ >= 0) j["resumed_from_step"] = int64_t(resumedFrom_);
+        j["threads"] = int64_t(omp_get_max_threads());
+        j["wall_time_s"] = wall;
+        j["step_loop_wall_time_s"] = loopWall;
+        j["particle_steps_per_second"] = double(w_.step - firstStep) * double(w_.size()) / std::max(loopWall, 1e-9);
+        j["peak_memory_mib"] = int64_t(peakRssMiB());
+        j["neighbor_list_builds"] = int64_t(sim_.neighbors().builds);
+        if (frames_) {
+            j["frames"]["written"] = int64_t(frames_->framesWritten());
+            j["frames"]["render_wall_time_s"] = frames_->renderSeconds();
+            j["frames"]["share_of_step_loop"] = frames_->renderSeconds() / std::max(loopWall, 1e-9);
+        }
+        j["kinetic_energy"] = sim_.kineticEnergy();
+        j["timestep"]["rayleigh_time"] = lim.rayleigh;
+        j["timestep"]["hertz_contact_time"] = lim.hertz < 1e300 ? Json(lim.hertz) : Json(nullptr);
+        j["timestep"]["impact_speed"] = lim.impactSpeed;
+        j["timestep"]["safe_dt"] = lim.safeDt;
+        if (exp_) {
+            Json e = Json::object();
+            e["kind"] = exp_->kind();
+            for (const auto& [k, v] : exp_->results()) e[k] = v;
+            j["experiment"] = e;
+        }
+        return j;
+    }
+
+    const RunOptions& opt_;
+    const std::chrono::steady_clock::time_point wall0_;
+    Scene scene_;
+    Simulation sim_;
+    World& w_;
+    Outputs out_;
+    std::unique_ptr<Experiment> exp_;
+    std::unique_ptr<FlowMetrics> metrics_;
+    std::unique_ptr<FrameRecorder> frames_;
+    const std::string restartDir_;
+    double settleTime_ = 0;
+    long long resumedFrom_ = -1;  ///< the restart's step on --resume
+};
+}  // namespace
+
+int runScene(const RunOptions& opt) {
+    SceneRun run(opt);
+    if (opt.resume) {
+        run.resume();
+    } else {
+        run.startFresh();
+    }
+    const LoopEnd end = run.stepLoop();
+    const double wall = run.secondsSinceStart();
+    if (end.exitCode == 0) run.finalOutputs();
+    const double rate = run.writeSummary(end, wall);
+    if (!opt.quiet && end.exitCode == 0)
         std::fprintf(stderr, "[run] done: %lld steps, %zu particles, %.2f s wall, %.3e particle-steps/s -> %s\n",
-                     w.step - firstStep, w.size(), wall, j["particle_steps_per_second"].get<double>(), opt.outDir.c_str());
-    return exitCode;
+                     run.world().step - end.firstStep, run.world().size(), wall, rate, opt.outDir.c_str());
+    return end.exitCode;
 }
+
 
 int checkScene(const std::string& scenePath, const std::vector<std::string>& overrides) {
     Scene scene = loadScene(scenePath, overrides);

@@ -171,6 +171,179 @@ void FlowMetrics::loadState(const std::string& blob) {
         throw InputError("restart file: flow-metrics state does not match the scene");
 }
 
+namespace {
+/// metrics.json's "metrics": speed, elevation and azimuth of the cuttings.
+Json angleMetrics(const std::vector<double>& speed, const std::vector<double>& elevation,
+                  const std::vector<double>& azimuth, const MetricsDef& def) {
+    Json m = Json::object();
+    const int bins = def.bins;
+    m["speed"] = metricJson(speed, summarize(speed), histogramAuto(speed, bins), def.speedRanges, "m/s");
+    m["elevation"] = metricJson(elevation, summarize(elevation), histogram(elevation, -90.0, 90.0, bins),
+                                def.elevationRanges, "deg");
+    // Azimuth is circular: statistics on the angles unwrapped about their circular mean, so a flow
+    // pointing at ±180° is not split in two (sandbox/stats/statistics.h).
+    const AzimuthSummary az = summarizeAzimuth(azimuth);
+    const std::vector<double> azUnwrapped = unwrapAboutDeg(azimuth, az.unwrapCentre);
+    Json azj = metricJson(azUnwrapped, az.linear, histogram(azUnwrapped, az.unwrapCentre - 180.0,
+                                                            az.unwrapCentre + 180.0, bins),
+                          {}, "deg");
+    // User ranges are written in (−180, 180]: evaluate them on the wrapped angles.
+    azj["ranges"] = Json::array();
+    for (const auto& [lo, hi] : def.azimuthRanges) {
+        Json r = Json::object();
+        r["lo"] = lo;
+        r["hi"] = hi;
+        r["fraction"] = fractionInRange(azimuth, lo, hi);
+        azj["ranges"].push_back(r);
+    }
+    azj["circular_mean"] = az.circularMean;
+    azj["resultant_length"] = az.resultantLength;
+    azj["unwrap_centre"] = az.unwrapCentre;
+    m["azimuth"] = azj;
+    return m;
+}
+
+/// The box's extent on the ground plane: min and max of (forward, left) over its corners.
+Json footprint(const Aabb& b, const FlowFrame& frame, const Vec3& left) {
+    double f0 = 1e300, f1 = -1e300, l0 = 1e300, l1 = -1e300;
+    for (int k = 0; k < 8; ++k) {
+        const Vec3 p((k & 1) ? b.hi.x() : b.lo.x(), (k & 2) ? b.hi.y() : b.lo.y(), (k & 4) ? b.hi.z() : b.lo.z());
+        f0 = std::min(f0, p.dot(frame.forward));
+        f1 = std::max(f1, p.dot(frame.forward));
+        l0 = std::min(l0, p.dot(left));
+        l1 = std::max(l1, p.dot(left));
+    }
+    Json r = Json::object();
+    r["min"] = Json::array({f0, l0});
+    r["max"] = Json::array({f1, l1});
+    return r;
+}
+
+/// metrics.json's "landing": the landing points, and the footprints of the cup and the rotating cutters.
+Json landingJson(const World& w, const MetricsDef& def, const FlowFrame& frame, const Vec3& left,
+                 const Json& points) {
+    Json land = Json::object();
+    land["ground_height"] = def.groundHeight;
+    land["coordinates"] = "forward, left [m]";
+    land["points"] = points;
+    if (def.cupRegion) land["cup_footprint"] = footprint(*def.cupRegion, frame, left);
+    land["cutters"] = Json::array();
+    for (const Tool& t : w.tools) {
+        if (!t.def.rotation.enabled || !t.collider) continue;
+        Aabb b;
+        for (const Vec3& v : t.collider->mesh().vertices) b.extend(t.pose.rotation * v + t.pose.origin);
+        Json c = footprint(b, frame, left);
+        c["name"] = t.def.name;
+        land["cutters"].push_back(c);
+    }
+    return land;
+}
+}  // namespace
+
+/// The cuttings by fate at the end of the run (report()).
+struct FlowMetrics::FateCounts {
+    int64_t inCupN = 0, flightN = 0, bedN = 0, lostN = 0, entered = 0, flightToCup = 0;
+    double cupMass = 0, flightToCupMass = 0;
+};
+
+FlowMetrics::FateCounts FlowMetrics::fates(const World& w, const FlowFrame& frame, const Vec3& left,
+                                           Json& points) const {
+    FateCounts f;
+    const double gUp = w.gravity.dot(frame.up);
+    for (const Cutting& c : cuttings_) {
+        const Vec3& x = w.x[c.id];
+        const Vec3& v = w.v[c.id];
+        f.entered += c.enteredCup;
+        const Fate fate = fateOf(w, c);
+        if (fate == Fate::Lost) { ++f.lostN; continue; }
+        if (fate == Fate::Cup) { ++f.inCupN; f.cupMass += c.mass; continue; }
+        const double h = x.dot(frame.up) - def_.groundHeight;
+        Vec3 land = x;
+        if (fate == Fate::Flight) {
+            ++f.flightN;
+            // Ballistic: h + v_u t + ½ g_u t² = 0, the later root (g_u < 0 pulls towards the ground).
+            const double vu = v.dot(frame.up);
+            if (gUp < 0) {
+                const double t = (-vu - std::sqrt(vu * vu - 2.0 * gUp * h)) / gUp;
+                land = x + v * t + 0.5 * w.gravity * t * t;
+                // A cutting on its way into the cup is not a miss: sample the parabola (obstacles are
+                // ignored; the cup region is ~10 mm or more across, the samples ≤ 1/400 of the path).
+                bool toCup = false;
+                for (int k = 1; k <= 400 && !toCup && def_.cupRegion; ++k) {
+                    const double tk = t * k / 400.0;
+                    toCup = inCup(x + v * tk + 0.5 * w.gravity * tk * tk);
+                }
+                if (toCup) {
+                    --f.flightN;
+                    ++f.flightToCup;
+                    f.flightToCupMass += c.mass;
+                    continue;
+                }
+            } else {
+                continue;  // no gravity towards the ground: it never lands
+            }
+        } else {
+            ++f.bedN;
+        }
+        points.push_back(Json::array({land.dot(frame.forward), land.dot(left)}));
+    }
+    return f;
+}
+
+Json FlowMetrics::captureJson(const FateCounts& f, double mass) const {
+    const double n = double(std::max<size_t>(cuttings_.size(), 1));
+    Json cap = Json::object();
+    cap["cup"] = def_.cupTool;
+    cap["count_fraction"] = def_.cupRegion && !cuttings_.empty() ? Json(double(f.inCupN) / n) : Json(nullptr);
+    cap["mass_fraction"] = def_.cupRegion && mass > 0 ? Json(f.cupMass / mass) : Json(nullptr);
+    cap["in_cup"] = f.inCupN;
+    cap["flight"] = f.flightN;
+    // In flight at the end with a ballistic path into the cup: the capture the run would reach if it
+    // went on (exact in vacuum as long as nothing is in the way).
+    cap["flight_to_cup"] = f.flightToCup;
+    cap["predicted_count_fraction"] =
+        def_.cupRegion && !cuttings_.empty() ? Json(double(f.inCupN + f.flightToCup) / n) : Json(nullptr);
+    cap["predicted_mass_fraction"] =
+        def_.cupRegion && mass > 0 ? Json((f.cupMass + f.flightToCupMass) / mass) : Json(nullptr);
+    cap["bed"] = f.bedN;
+    cap["lost"] = f.lostN;
+    cap["entered_cup"] = f.entered;
+    cap["entered_fraction"] = def_.cupRegion && !cuttings_.empty() ? Json(double(f.entered) / n) : Json(nullptr);
+    return cap;
+}
+
+Json FlowMetrics::loadsJson(const World& w) const {
+    Json loads = Json::object();
+    loads["window_steps"] = int64_t(windowSteps_);
+    loads["peak_over"] = double(binLength_) * w.dt;
+    Json tools = Json::object();
+    Vec3 arm = Vec3::Zero();
+    const double ns = double(std::max(windowSteps_, 1LL));
+    for (size_t t = 0; t < w.tools.size(); ++t) {
+        const Tool& tool = w.tools[t];
+        Json tj = Json::object();
+        tj["mean_force"] = vec(forceSum_[t] / ns);
+        tj["mean_torque"] = vec(torqueSum_[t] / ns);
+        tj["peak_force"] = peakForce_[t];
+        tj["peak_torque"] = peakTorque_[t];
+        if (tool.def.rotation.enabled && tool.def.rotation.rpm != 0) {
+            // Torque about the direction of rotation: negative when the particles resist the cutter.
+            const Vec3 spin = tool.def.rotation.axis.normalized() * (tool.def.rotation.rpm > 0 ? 1.0 : -1.0);
+            const double tau = (torqueSum_[t] / ns).dot(spin);
+            tj["axis_torque_mean"] = tau;
+            tj["drive_power_mean"] = -tau * std::abs(tool.def.rotation.rpm) * 2.0 * 3.14159265358979323846 / 60.0;
+        }
+        tools[tool.def.name] = tj;
+        if (std::find(def_.armTools.begin(), def_.armTools.end(), tool.def.name) != def_.armTools.end())
+            arm += forceSum_[t] / ns;
+    }
+    loads["tools"] = tools;
+    loads["arm_tools"] = Json::array();
+    for (const std::string& a : def_.armTools) loads["arm_tools"].push_back(a);
+    loads["arm_mean_force"] = vec(arm);
+    return loads;
+}
+
 Json FlowMetrics::report(const World& w, const std::string& sceneName) const {
     FlowFrame frame{def_.frameForward.normalized(), def_.frameUp.normalized()};
     const Vec3 left = frame.up.cross(frame.forward);
@@ -202,153 +375,14 @@ Json FlowMetrics::report(const World& w, const std::string& sceneName) const {
     int64_t bySpeed = 0;
     for (const Cutting& c : cuttings_) bySpeed += c.bySpeed;
     j["cuttings"]["detected_by_speed"] = bySpeed;
-
-    const int bins = def_.bins;
-    j["metrics"]["speed"] = metricJson(speed, summarize(speed), histogramAuto(speed, bins), def_.speedRanges, "m/s");
-    j["metrics"]["elevation"] = metricJson(elevation, summarize(elevation), histogram(elevation, -90.0, 90.0, bins),
-                                           def_.elevationRanges, "deg");
-    // Azimuth is circular: statistics on the angles unwrapped about their circular mean, so a flow
-    // pointing at ±180° is not split in two (sandbox/stats/statistics.h).
-    const AzimuthSummary az = summarizeAzimuth(azimuth);
-    const std::vector<double> azUnwrapped = unwrapAboutDeg(azimuth, az.unwrapCentre);
-    Json azj = metricJson(azUnwrapped, az.linear, histogram(azUnwrapped, az.unwrapCentre - 180.0,
-                                                            az.unwrapCentre + 180.0, bins),
-                          {}, "deg");
-    // User ranges are written in (−180, 180]: evaluate them on the wrapped angles.
-    azj["ranges"] = Json::array();
-    for (const auto& [lo, hi] : def_.azimuthRanges) {
-        Json r = Json::object();
-        r["lo"] = lo;
-        r["hi"] = hi;
-        r["fraction"] = fractionInRange(azimuth, lo, hi);
-        azj["ranges"].push_back(r);
-    }
-    azj["circular_mean"] = az.circularMean;
-    azj["resultant_length"] = az.resultantLength;
-    azj["unwrap_centre"] = az.unwrapCentre;
-    j["metrics"]["azimuth"] = azj;
+    j["metrics"] = angleMetrics(speed, elevation, azimuth, def_);
 
     // Fates and landing points.
-    int64_t inCupN = 0, flightN = 0, bedN = 0, lostN = 0, entered = 0, flightToCup = 0;
-    double cupMass = 0, flightToCupMass = 0;
-    const double gUp = w.gravity.dot(frame.up);
     Json points = Json::array();
-    for (const Cutting& c : cuttings_) {
-        const Vec3& x = w.x[c.id];
-        const Vec3& v = w.v[c.id];
-        entered += c.enteredCup;
-        const Fate fate = fateOf(w, c);
-        if (fate == Fate::Lost) { ++lostN; continue; }
-        if (fate == Fate::Cup) { ++inCupN; cupMass += c.mass; continue; }
-        const double h = x.dot(frame.up) - def_.groundHeight;
-        Vec3 land = x;
-        if (fate == Fate::Flight) {
-            ++flightN;
-            // Ballistic: h + v_u t + ½ g_u t² = 0, the later root (g_u < 0 pulls towards the ground).
-            const double vu = v.dot(frame.up);
-            if (gUp < 0) {
-                const double t = (-vu - std::sqrt(vu * vu - 2.0 * gUp * h)) / gUp;
-                land = x + v * t + 0.5 * w.gravity * t * t;
-                // A cutting on its way into the cup is not a miss: sample the parabola (obstacles are
-                // ignored; the cup region is ~10 mm or more across, the samples ≤ 1/400 of the path).
-                bool toCup = false;
-                for (int k = 1; k <= 400 && !toCup && def_.cupRegion; ++k) {
-                    const double tk = t * k / 400.0;
-                    toCup = inCup(x + v * tk + 0.5 * w.gravity * tk * tk);
-                }
-                if (toCup) {
-                    --flightN;
-                    ++flightToCup;
-                    flightToCupMass += c.mass;
-                    continue;
-                }
-            } else {
-                continue;  // no gravity towards the ground: it never lands
-            }
-        } else {
-            ++bedN;
-        }
-        points.push_back(Json::array({land.dot(frame.forward), land.dot(left)}));
-    }
-    const double n = double(std::max<size_t>(cuttings_.size(), 1));
-    Json cap = Json::object();
-    cap["cup"] = def_.cupTool;
-    cap["count_fraction"] = def_.cupRegion && !cuttings_.empty() ? Json(double(inCupN) / n) : Json(nullptr);
-    cap["mass_fraction"] = def_.cupRegion && mass > 0 ? Json(cupMass / mass) : Json(nullptr);
-    cap["in_cup"] = inCupN;
-    cap["flight"] = flightN;
-    // In flight at the end with a ballistic path into the cup: the capture the run would reach if it
-    // went on (exact in vacuum as long as nothing is in the way).
-    cap["flight_to_cup"] = flightToCup;
-    cap["predicted_count_fraction"] =
-        def_.cupRegion && !cuttings_.empty() ? Json(double(inCupN + flightToCup) / n) : Json(nullptr);
-    cap["predicted_mass_fraction"] =
-        def_.cupRegion && mass > 0 ? Json((cupMass + flightToCupMass) / mass) : Json(nullptr);
-    cap["bed"] = bedN;
-    cap["lost"] = lostN;
-    cap["entered_cup"] = entered;
-    cap["entered_fraction"] = def_.cupRegion && !cuttings_.empty() ? Json(double(entered) / n) : Json(nullptr);
-    j["capture"] = cap;
-
-    Json land = Json::object();
-    land["ground_height"] = def_.groundHeight;
-    land["coordinates"] = "forward, left [m]";
-    land["points"] = points;
-    auto footprint = [&](const Aabb& b) {
-        double f0 = 1e300, f1 = -1e300, l0 = 1e300, l1 = -1e300;
-        for (int k = 0; k < 8; ++k) {
-            const Vec3 p((k & 1) ? b.hi.x() : b.lo.x(), (k & 2) ? b.hi.y() : b.lo.y(), (k & 4) ? b.hi.z() : b.lo.z());
-            f0 = std::min(f0, p.dot(frame.forward));
-            f1 = std::max(f1, p.dot(frame.forward));
-            l0 = std::min(l0, p.dot(left));
-            l1 = std::max(l1, p.dot(left));
-        }
-        Json r = Json::object();
-        r["min"] = Json::array({f0, l0});
-        r["max"] = Json::array({f1, l1});
-        return r;
-    };
-    if (def_.cupRegion) land["cup_footprint"] = footprint(*def_.cupRegion);
-    land["cutters"] = Json::array();
-    for (const Tool& t : w.tools) {
-        if (!t.def.rotation.enabled || !t.collider) continue;
-        Aabb b;
-        for (const Vec3& v : t.collider->mesh().vertices) b.extend(t.pose.rotation * v + t.pose.origin);
-        Json c = footprint(b);
-        c["name"] = t.def.name;
-        land["cutters"].push_back(c);
-    }
-    j["landing"] = land;
-
-    Json loads = Json::object();
-    loads["window_steps"] = int64_t(windowSteps_);
-    loads["peak_over"] = double(binLength_) * w.dt;
-    Json tools = Json::object();
-    Vec3 arm = Vec3::Zero();
-    const double ns = double(std::max(windowSteps_, 1LL));
-    for (size_t t = 0; t < w.tools.size(); ++t) {
-        const Tool& tool = w.tools[t];
-        Json tj = Json::object();
-        tj["mean_force"] = vec(forceSum_[t] / ns);
-        tj["mean_torque"] = vec(torqueSum_[t] / ns);
-        tj["peak_force"] = peakForce_[t];
-        tj["peak_torque"] = peakTorque_[t];
-        if (tool.def.rotation.enabled && tool.def.rotation.rpm != 0) {
-            // Torque about the direction of rotation: negative when the particles resist the cutter.
-            const Vec3 spin = tool.def.rotation.axis.normalized() * (tool.def.rotation.rpm > 0 ? 1.0 : -1.0);
-            const double tau = (torqueSum_[t] / ns).dot(spin);
-            tj["axis_torque_mean"] = tau;
-            tj["drive_power_mean"] = -tau * std::abs(tool.def.rotation.rpm) * 2.0 * 3.14159265358979323846 / 60.0;
-        }
-        tools[tool.def.name] = tj;
-        if (std::find(def_.armTools.begin(), def_.armTools.end(), tool.def.name) != def_.armTools.end())
-            arm += forceSum_[t] / ns;
-    }
-    loads["tools"] = tools;
-    loads["arm_tools"] = Json::array();
-    for (const std::string& a : def_.armTools) loads["arm_tools"].push_back(a);
-    loads["arm_mean_force"] = vec(arm);
-    j["loads"] = loads;
+    const FateCounts f = fates(w, frame, left, points);
+    j["capture"] = captureJson(f, mass);
+    j["landing"] = landingJson(w, def_, frame, left, points);
+    j["loads"] = loadsJson(w);
     return j;
 }
 

@@ -33,6 +33,7 @@ struct Cutting {
 
 struct Summary;
 struct Histogram;
+struct FlowFrame;
 
 /// One metric's entry of metrics.json: unit, n, mean, std, min, max, percentiles {5, 25, 50, 75, 95},
 /// histogram {edges, counts} and the fraction of `values` in each user range. Shared with the particle
@@ -69,6 +70,12 @@ private:
     bool inWindow(long long step) const { return step >= firstStep_ && step <= lastStep_; }
     bool inCup(const Vec3& x) const;
     double side(const Vec3& x) const { return (x - def_.surfacePoint).dot(def_.surfaceNormal); }
+    // Parts of report(): the cuttings by fate (and the landing points of those that missed the cup), the
+    // capture entry from them, and the tool loads.
+    struct FateCounts;
+    FateCounts fates(const World& w, const FlowFrame& frame, const Vec3& left, Json& points) const;
+    Json captureJson(const FateCounts& f, double mass) const;
+    Json loadsJson(const World& w) const;
 
     MetricsDef def_;
     std::vector<double> side_;      ///< signed distance to the surface after the last step [m]

@@ -338,14 +338,28 @@ double cutterVolumeFormula(const CutterSpec& spec) {
     return ring + teeth;
 }
 
-TriMesh generateCutter(const CutterSpec& spec) {
-    validateCutterSpec(spec);
-    const ToothShape ts = toothShape(spec);
+// --- generateCutter, step by step -----------------------------------------------------------------------
+
+namespace {
+
+/// The angular samples θ_i shared by every root ring, and where the tooth base angles fall among them.
+struct RootSamples {
+    std::vector<double> theta;     ///< sorted, in [0, 2π)
+    std::vector<double> baseRep;   ///< distinct tooth base angles, sorted
+    std::vector<int> baseCluster;  ///< base angle id → index into baseRep
+
+    /// The sample of base angle baseId (2·tooth + 0 = B, + 1 = F).
+    int sampleOf(int baseId) const {
+        const double a = baseRep[baseCluster[baseId]];
+        return static_cast<int>(std::lower_bound(theta.begin(), theta.end(), a) - theta.begin());
+    }
+};
+
+/// 1. Angular samples of the root rings. Tooth base angles first (merged when they coincide, e.g. rows
+///    staggered by a whole pitch), then the regular samples that are not too close to one of them.
+RootSamples rootSamples(const CutterSpec& spec, const ToothShape& ts) {
     const int nRows = spec.rows, nTeeth = spec.teeth_per_row, nSeg = spec.segments;
     const double pitch = kTwoPi / nTeeth, stagger = spec.stagger_deg * kDeg, step = kTwoPi / nSeg;
-
-    // 1. Angular samples of the root rings. Tooth base angles first (merged when they coincide, e.g. rows
-    //    staggered by a whole pitch), then the regular samples that are not too close to one of them.
     const int nBase = 2 * nRows * nTeeth;  // base angle 2·tooth + 0 = B, + 1 = F; tooth = row·nTeeth + j
     std::vector<std::pair<double, int>> base;
     base.reserve(nBase);
@@ -357,8 +371,10 @@ TriMesh generateCutter(const CutterSpec& spec) {
             base.emplace_back(wrapAngle(tip + ts.phiFront), 2 * tooth + 1);
         }
     std::sort(base.begin(), base.end());
-    std::vector<double> baseRep;           // distinct tooth base angles, sorted
-    std::vector<int> baseCluster(nBase);   // base angle id → index into baseRep
+    RootSamples rs;
+    std::vector<double>& baseRep = rs.baseRep;
+    std::vector<int>& baseCluster = rs.baseCluster;
+    baseCluster.resize(nBase);
     for (const auto& [angle, id] : base) {
         if (baseRep.empty() || angle - baseRep.back() > kSameAngle) baseRep.push_back(angle);
         baseCluster[id] = static_cast<int>(baseRep.size()) - 1;
@@ -369,7 +385,8 @@ TriMesh generateCutter(const CutterSpec& spec) {
             if (c == last) c = 0;
         baseRep.pop_back();
     }
-    std::vector<double> theta = baseRep;
+    std::vector<double>& theta = rs.theta;
+    theta = baseRep;
     for (int i = 0; i < nSeg; ++i) {
         const double a = i * step;
         const auto it = std::lower_bound(baseRep.begin(), baseRep.end(), a);
@@ -380,13 +397,12 @@ TriMesh generateCutter(const CutterSpec& spec) {
         if (nearest >= kDropFraction * step) theta.push_back(a);
     }
     std::sort(theta.begin(), theta.end());
-    const int nRing = static_cast<int>(theta.size());
-    auto sampleOf = [&](int baseId) {
-        const double a = baseRep[baseCluster[baseId]];
-        return static_cast<int>(std::lower_bound(theta.begin(), theta.end(), a) - theta.begin());
-    };
+    return rs;
+}
 
-    // 2. Band boundaries: plain gap g, row, g, row, …, g.
+/// 2. Band boundaries: plain gap g, row, g, row, …, g.
+std::vector<double> bandLevels(const CutterSpec& spec) {
+    const int nRows = spec.rows;
     const double W = spec.width_mm, wt = spec.tooth_width_mm;
     const double gap = (W - nRows * wt) / (nRows + 1);
     const int nLevels = 2 * nRows + 2;
@@ -397,77 +413,98 @@ TriMesh generateCutter(const CutterSpec& spec) {
         zLevel[2 * r + 2] = zLevel[2 * r + 1] + wt;
     }
     zLevel[nLevels - 1] = 0.5 * W;
+    return zLevel;
+}
 
-    MeshBuilder mb;
-    std::vector<int> ring(static_cast<size_t>(nLevels) * nRing);
+/// The root-circle vertices: one ring per band boundary, all on the samples θ_i.
+struct RootRings {
+    std::vector<int> ring;
+    int nRing = 0;
+    /// The vertex of sample i (taken modulo the ring) at band boundary `level`.
+    int at(int level, int i) const { return ring[level * nRing + ((i % nRing) + nRing) % nRing]; }
+};
+
+RootRings rootRings(MeshBuilder& mb, const ToothShape& ts, const std::vector<double>& theta,
+                    const std::vector<double>& zLevel) {
+    const int nLevels = static_cast<int>(zLevel.size());
+    RootRings rr;
+    const int nRing = rr.nRing = static_cast<int>(theta.size());
+    rr.ring.resize(static_cast<size_t>(nLevels) * nRing);
     for (int l = 0; l < nLevels; ++l)
         for (int i = 0; i < nRing; ++i)
-            ring[l * nRing + i] =
+            rr.ring[l * nRing + i] =
                 mb.vertex(ts.rRoot * std::cos(theta[i]), ts.rRoot * std::sin(theta[i]), zLevel[l]);
-    auto R = [&](int level, int i) { return ring[level * nRing + ((i % nRing) + nRing) % nRing]; };
+    return rr;
+}
 
-    // 3. Teeth: outer faces and side caps; mark the root intervals they cover in their band.
-    std::vector<char> covered(static_cast<size_t>(nRows) * nRing, 0);
-    const int nSpiral = std::max(2, static_cast<int>(std::ceil(-ts.psiBack / std::min(step, spec.clearance_angle_deg * kDeg))));
-    for (int r = 0; r < nRows; ++r) {
-        const int lo = 2 * r + 1, hi = 2 * r + 2;
-        for (int j = 0; j < nTeeth; ++j) {
-            const int tooth = r * nTeeth + j;
-            const double tip = r * stagger + j * pitch;
-            const int iB = sampleOf(2 * tooth), iF = sampleOf(2 * tooth + 1);
-            // Profile outline B → spiral → T → F (counter-clockwise around the cutter, solid on the left),
-            // then the root samples from F back to B close the cap polygon.
-            std::vector<P2> poly;
-            std::vector<int> vLo, vHi;
-            auto addRoot = [&](int i) {
-                poly.push_back({std::cos(theta[(i + nRing) % nRing]) * ts.rRoot, std::sin(theta[(i + nRing) % nRing]) * ts.rRoot});
-                vLo.push_back(R(lo, i));
-                vHi.push_back(R(hi, i));
-            };
-            auto addNew = [&](double radius, double angle) {
-                const double x = radius * std::cos(angle), y = radius * std::sin(angle);
-                poly.push_back({x, y});
-                vLo.push_back(mb.vertex(x, y, zLevel[lo]));
-                vHi.push_back(mb.vertex(x, y, zLevel[hi]));
-            };
-            addRoot(iB);
-            for (int q = 1; q < nSpiral; ++q) {
-                const double psi = ts.psiBack * (1.0 - static_cast<double>(q) / nSpiral);
-                addNew(ts.rTip * std::exp(ts.k * psi), tip + psi);
-            }
-            addNew(ts.rTip, tip);  // T, the tip edge
-            addRoot(iF);
-            const size_t nOuter = poly.size();  // B … F
-            for (size_t e = 0; e + 1 < nOuter; ++e) mb.wall(vLo[e], vLo[e + 1], vHi[e + 1], vHi[e]);
-            const int span = ((iF - iB) % nRing + nRing) % nRing;  // root intervals under the tooth
-            for (int s = 1; s < span; ++s) addRoot(iF - s);
-            for (int s = 0; s < span; ++s) {
-                char& c = covered[static_cast<size_t>(r) * nRing + (iB + s) % nRing];
-                if (c) throw std::logic_error("generateCutter: teeth of one row overlap");
-                c = 1;
-            }
-            for (const auto& t : triangulateSimplePolygon(poly)) {
-                mb.tri(vHi[t[0]], vHi[t[1]], vHi[t[2]]);  // cap at the band's upper end, normal +z
-                mb.tri(vLo[t[0]], vLo[t[2]], vLo[t[1]]);  // lower end, normal −z
-            }
-        }
+/// 3. One tooth of row r with its tip at angle `tip`: outer faces and side caps; marks the root intervals
+///    it covers in covered (row-major).
+void addTooth(MeshBuilder& mb, const ToothShape& ts, const RootSamples& rs, const RootRings& rings,
+              const std::vector<double>& zLevel, int nSpiral, int r, int tooth, double tip,
+              std::vector<char>& covered) {
+    const std::vector<double>& theta = rs.theta;
+    const int nRing = rings.nRing;
+    const int lo = 2 * r + 1, hi = 2 * r + 2;
+    const int iB = rs.sampleOf(2 * tooth), iF = rs.sampleOf(2 * tooth + 1);
+    // Profile outline B → spiral → T → F (counter-clockwise around the cutter, solid on the left),
+    // then the root samples from F back to B close the cap polygon.
+    std::vector<P2> poly;
+    std::vector<int> vLo, vHi;
+    auto addRoot = [&](int i) {
+        poly.push_back({std::cos(theta[(i + nRing) % nRing]) * ts.rRoot, std::sin(theta[(i + nRing) % nRing]) * ts.rRoot});
+        vLo.push_back(rings.at(lo, i));
+        vHi.push_back(rings.at(hi, i));
+    };
+    auto addNew = [&](double radius, double angle) {
+        const double x = radius * std::cos(angle), y = radius * std::sin(angle);
+        poly.push_back({x, y});
+        vLo.push_back(mb.vertex(x, y, zLevel[lo]));
+        vHi.push_back(mb.vertex(x, y, zLevel[hi]));
+    };
+    addRoot(iB);
+    for (int q = 1; q < nSpiral; ++q) {
+        const double psi = ts.psiBack * (1.0 - static_cast<double>(q) / nSpiral);
+        addNew(ts.rTip * std::exp(ts.k * psi), tip + psi);
     }
+    addNew(ts.rTip, tip);  // T, the tip edge
+    addRoot(iF);
+    const size_t nOuter = poly.size();  // B … F
+    for (size_t e = 0; e + 1 < nOuter; ++e) mb.wall(vLo[e], vLo[e + 1], vHi[e + 1], vHi[e]);
+    const int span = ((iF - iB) % nRing + nRing) % nRing;  // root intervals under the tooth
+    for (int s = 1; s < span; ++s) addRoot(iF - s);
+    for (int s = 0; s < span; ++s) {
+        char& c = covered[static_cast<size_t>(r) * nRing + (iB + s) % nRing];
+        if (c) throw std::logic_error("generateCutter: teeth of one row overlap");
+        c = 1;
+    }
+    for (const auto& t : triangulateSimplePolygon(poly)) {
+        mb.tri(vHi[t[0]], vHi[t[1]], vHi[t[2]]);  // cap at the band's upper end, normal +z
+        mb.tri(vLo[t[0]], vLo[t[2]], vLo[t[1]]);  // lower end, normal −z
+    }
+}
 
-    // 4. Root surface: every band, minus the intervals under the teeth of its row.
+/// 4. Root surface: every band, minus the intervals under the teeth of its row.
+void addRootSurface(MeshBuilder& mb, const RootRings& rings, int nLevels, const std::vector<char>& covered) {
+    const int nRing = rings.nRing;
     for (int b = 0; b + 1 < nLevels; ++b) {
         const bool toothBand = (b % 2) == 1;
         const int row = (b - 1) / 2;
         for (int i = 0; i < nRing; ++i) {
             if (toothBand && covered[static_cast<size_t>(row) * nRing + i]) continue;
-            mb.wall(R(b, i), R(b, i + 1), R(b + 1, i + 1), R(b + 1, i));
+            mb.wall(rings.at(b, i), rings.at(b, i + 1), rings.at(b + 1, i + 1), rings.at(b + 1, i));
         }
     }
+}
 
-    // 5. Bore and end caps.
+/// 5. Bore and end caps.
+void addBoreAndEndCaps(MeshBuilder& mb, const ToothShape& ts, const RootRings& rings,
+                       const std::vector<double>& theta, const std::vector<double>& zLevel, int nSeg) {
+    const int nRing = rings.nRing, nLevels = static_cast<int>(zLevel.size());
+    const double step = kTwoPi / nSeg;
     std::vector<int> outerBottom(nRing), outerTop(nRing);
     for (int i = 0; i < nRing; ++i) {
-        outerBottom[i] = R(0, i);
-        outerTop[i] = R(nLevels - 1, i);
+        outerBottom[i] = rings.at(0, i);
+        outerTop[i] = rings.at(nLevels - 1, i);
     }
     if (ts.rBore > 0) {
         std::vector<int> boreBottom(nSeg), boreTop(nSeg);
@@ -492,6 +529,31 @@ TriMesh generateCutter(const CutterSpec& spec) {
             mb.tri(cBottom, outerBottom[(i + 1) % nRing], outerBottom[i]);
         }
     }
+}
+
+}  // namespace
+
+TriMesh generateCutter(const CutterSpec& spec) {
+    validateCutterSpec(spec);
+    const ToothShape ts = toothShape(spec);
+    const int nRows = spec.rows, nTeeth = spec.teeth_per_row, nSeg = spec.segments;
+    const double pitch = kTwoPi / nTeeth, stagger = spec.stagger_deg * kDeg, step = kTwoPi / nSeg;
+
+    const RootSamples samples = rootSamples(spec, ts);
+    const std::vector<double> zLevel = bandLevels(spec);
+    const int nLevels = static_cast<int>(zLevel.size());
+
+    MeshBuilder mb;
+    const RootRings rings = rootRings(mb, ts, samples.theta, zLevel);
+
+    std::vector<char> covered(static_cast<size_t>(nRows) * rings.nRing, 0);
+    const int nSpiral = std::max(2, static_cast<int>(std::ceil(-ts.psiBack / std::min(step, spec.clearance_angle_deg * kDeg))));
+    for (int r = 0; r < nRows; ++r)
+        for (int j = 0; j < nTeeth; ++j)
+            addTooth(mb, ts, samples, rings, zLevel, nSpiral, r, r * nTeeth + j, r * stagger + j * pitch, covered);
+
+    addRootSurface(mb, rings, nLevels, covered);
+    addBoreAndEndCaps(mb, ts, rings, samples.theta, zLevel, nSeg);
 
     TriMesh mesh = mb.take();
     mesh.scale(1e-3);  // mm → m

@@ -226,8 +226,9 @@ std::vector<ParticleEntry> readParticleCsv(const std::string& path) {
     return out;
 }
 
-World buildWorld(const Scene& s) {
-    World w;
+namespace {
+/// The materials and the coefficients of every interaction pair, both orders.
+void addMaterialPairs(World& w, const Scene& s) {
     w.materials = s.materials;
     w.nMaterials = int(s.materials.size());
     w.pairs.assign(size_t(w.nMaterials) * w.nMaterials, PairCoeffs{});
@@ -240,126 +241,126 @@ World buildWorld(const Scene& s) {
         w.pairs[size_t(b) * w.nMaterials + a] = c;
         w.pairDefined[size_t(a) * w.nMaterials + b] = w.pairDefined[size_t(b) * w.nMaterials + a] = 1;
     }
-    w.gravity = s.gravity;
-    w.fluid = s.fluid;
-    w.dt = s.time.dt;
+}
 
-    for (size_t t = 0; t < s.tools.size(); ++t) {
-        const ToolDef& d = s.tools[t];
-        Tool tool;
-        tool.def = d;
-        tool.material = materialIndex(s, d.material, "tools." + std::to_string(t));
-        tool.initialRotation =
-            Eigen::AngleAxisd(d.orientationAngleDeg * kPi / 180.0, d.orientationAxis.normalized()).toRotationMatrix();
-        switch (d.shape) {
-            case ToolDef::Shape::Plane:
-                tool.planeNormalLocal = d.planeNormal.normalized();  // local frame; orientation turns it
-                break;
-            case ToolDef::Shape::Box: tool.collider = std::make_shared<MeshCollider>(makeBoxMesh(d.boxSize)); break;
-            case ToolDef::Shape::Cylinder:
-                tool.collider = std::make_shared<MeshCollider>(
-                    makeCylinderMesh(d.cylinderRadius, d.cylinderHeight, d.cylinderSegments));
-                break;
-            case ToolDef::Shape::Mesh:
-                tool.collider = std::make_shared<MeshCollider>(importMesh(d.meshFile, d.meshScale));
-                break;
-            case ToolDef::Shape::Part: tool.collider = std::make_shared<MeshCollider>(*d.partMesh); break;
-        }
-        tool.pose = toolPoseAt(tool, 0.0);
-        if (tool.collider && d.rotation.enabled) {
-            tool.hasEnvelope = true;
-            tool.envelopeAxis = d.rotation.axis.normalized();
-            double lo = 1e300, hi = -1e300, r2 = 0;
-            for (const Vec3& v : tool.collider->mesh().vertices) {
-                const Vec3 dv = tool.pose.rotation * v + tool.pose.origin - tool.pose.axisPoint;
-                const double a = dv.dot(tool.envelopeAxis);
-                lo = std::min(lo, a);
-                hi = std::max(hi, a);
-                r2 = std::max(r2, dv.squaredNorm() - a * a);
+/// A rotating mesh tool's envelope: the cylinder about its axis that the mesh sweeps.
+void fitEnvelope(Tool& tool) {
+    const ToolDef& d = tool.def;
+    tool.hasEnvelope = true;
+    tool.envelopeAxis = d.rotation.axis.normalized();
+    double lo = 1e300, hi = -1e300, r2 = 0;
+    for (const Vec3& v : tool.collider->mesh().vertices) {
+        const Vec3 dv = tool.pose.rotation * v + tool.pose.origin - tool.pose.axisPoint;
+        const double a = dv.dot(tool.envelopeAxis);
+        lo = std::min(lo, a);
+        hi = std::max(hi, a);
+        r2 = std::max(r2, dv.squaredNorm() - a * a);
+    }
+    // The mesh lies within these bounds up to rounding; a hair of slack keeps the test conservative.
+    const double slack = 1e-9 + 1e-9 * std::sqrt(r2);
+    tool.envelopeRadius = std::sqrt(r2) + slack;
+    tool.envelopeAxialMin = lo - slack;
+    tool.envelopeAxialMax = hi + slack;
+}
+
+/// Tool t of the scene at t = 0: its shape's collider (none for a plane) and pose.
+Tool makeTool(const Scene& s, size_t t) {
+    const ToolDef& d = s.tools[t];
+    Tool tool;
+    tool.def = d;
+    tool.material = materialIndex(s, d.material, "tools." + std::to_string(t));
+    tool.initialRotation =
+        Eigen::AngleAxisd(d.orientationAngleDeg * kPi / 180.0, d.orientationAxis.normalized()).toRotationMatrix();
+    switch (d.shape) {
+        case ToolDef::Shape::Plane:
+            tool.planeNormalLocal = d.planeNormal.normalized();  // local frame; orientation turns it
+            break;
+        case ToolDef::Shape::Box: tool.collider = std::make_shared<MeshCollider>(makeBoxMesh(d.boxSize)); break;
+        case ToolDef::Shape::Cylinder:
+            tool.collider = std::make_shared<MeshCollider>(
+                makeCylinderMesh(d.cylinderRadius, d.cylinderHeight, d.cylinderSegments));
+            break;
+        case ToolDef::Shape::Mesh:
+            tool.collider = std::make_shared<MeshCollider>(importMesh(d.meshFile, d.meshScale));
+            break;
+        case ToolDef::Shape::Part: tool.collider = std::make_shared<MeshCollider>(*d.partMesh); break;
+    }
+    tool.pose = toolPoseAt(tool, 0.0);
+    if (tool.collider && d.rotation.enabled) fitEnvelope(tool);
+    return tool;
+}
+
+/// Clump c of the scene: its mass and inertia from its spheres (scaled to its given mass), and its
+/// spheres as particles.
+void addClump(World& w, const Scene& s, size_t c) {
+    const ClumpDef& d = s.clumps[c];
+    const int mat = materialIndex(s, d.material, "clumps." + std::to_string(c));
+    Clump cl;
+    cl.name = d.name;
+    const double rho = s.materials[mat].density;
+    double m = 0;
+    Vec3 com = Vec3::Zero();
+    for (const ClumpSphere& sp : d.spheres) {
+        const double mk = sphereMass(rho, sp.radius);
+        m += mk;
+        com += mk * sp.offset;
+    }
+    com /= m;
+    Mat3 inertia = Mat3::Zero();
+    for (const ClumpSphere& sp : d.spheres) {
+        const double mk = sphereMass(rho, sp.radius);
+        const Vec3 r = sp.offset - com;
+        // Parallel-axis theorem: I = Σ [2/5 m r_s² 1 + m (|r|² 1 − r rᵀ)]
+        inertia += 0.4 * mk * sp.radius * sp.radius * Mat3::Identity() +
+                   mk * (r.squaredNorm() * Mat3::Identity() - r * r.transpose());
+    }
+    const double scale = d.mass ? *d.mass / m : 1.0;
+    cl.mass = m * scale;
+    cl.inertiaBody = inertia * scale;
+    cl.x = d.position + com;
+    cl.v = d.velocity;
+    for (const ClumpSphere& sp : d.spheres) {
+        ParticleEntry e;
+        e.position = d.position + sp.offset;
+        e.velocity = d.velocity;
+        e.radius = sp.radius;
+        addParticle(w, e, mat, int(c));
+        w.effMass.back() = cl.mass;
+        cl.members.push_back(int(w.size() - 1));
+        cl.bodyOffsets.push_back(sp.offset - com);
+    }
+    w.clumps.push_back(cl);
+}
+
+/// Particle group g of the scene: a list, a bed file (less what its carve tools sweep) or a random fill.
+void addParticleGroup(World& w, const Scene& s, size_t g) {
+    const ParticleGroupDef& d = s.particles[g];
+    const int mat = materialIndex(s, d.material, "particles." + std::to_string(g));
+    switch (d.kind) {
+        case ParticleGroupDef::Kind::List:
+            for (const ParticleEntry& e : d.entries) addParticle(w, e, mat, -1);
+            break;
+        case ParticleGroupDef::Kind::File: {
+            if (d.file.empty())
+                throw InputError(s.file + ": particles." + std::to_string(g) + ": the bed scene '" + d.bedScene +
+                                 "' has not been run (sandbox run does that first)");
+            std::vector<const Tool*> carve;
+            for (const std::string& name : d.carveTools)
+                for (const Tool& t : w.tools)
+                    if (t.def.name == name) carve.push_back(&t);
+            for (const ParticleEntry& e : readParticleCsv(d.file)) {
+                bool removed = false;
+                for (const Tool* t : carve) removed = removed || insideSweptTool(*t, e.position, e.radius);
+                if (!removed) addParticle(w, e, mat, -1);
             }
-            // The mesh lies within these bounds up to rounding; a hair of slack keeps the test conservative.
-            const double slack = 1e-9 + 1e-9 * std::sqrt(r2);
-            tool.envelopeRadius = std::sqrt(r2) + slack;
-            tool.envelopeAxialMin = lo - slack;
-            tool.envelopeAxialMax = hi + slack;
+            break;
         }
-        w.tools.push_back(std::move(tool));
+        case ParticleGroupDef::Kind::Fill: fillBox(w, s, d, mat, g); break;
     }
+}
 
-    // Clumps first, so random fills avoid them.
-    for (size_t c = 0; c < s.clumps.size(); ++c) {
-        const ClumpDef& d = s.clumps[c];
-        const int mat = materialIndex(s, d.material, "clumps." + std::to_string(c));
-        Clump cl;
-        cl.name = d.name;
-        const double rho = s.materials[mat].density;
-        double m = 0;
-        Vec3 com = Vec3::Zero();
-        for (const ClumpSphere& sp : d.spheres) {
-            const double mk = sphereMass(rho, sp.radius);
-            m += mk;
-            com += mk * sp.offset;
-        }
-        com /= m;
-        Mat3 inertia = Mat3::Zero();
-        for (const ClumpSphere& sp : d.spheres) {
-            const double mk = sphereMass(rho, sp.radius);
-            const Vec3 r = sp.offset - com;
-            // Parallel-axis theorem: I = Σ [2/5 m r_s² 1 + m (|r|² 1 − r rᵀ)]
-            inertia += 0.4 * mk * sp.radius * sp.radius * Mat3::Identity() +
-                       mk * (r.squaredNorm() * Mat3::Identity() - r * r.transpose());
-        }
-        const double scale = d.mass ? *d.mass / m : 1.0;
-        cl.mass = m * scale;
-        cl.inertiaBody = inertia * scale;
-        cl.x = d.position + com;
-        cl.v = d.velocity;
-        for (const ClumpSphere& sp : d.spheres) {
-            ParticleEntry e;
-            e.position = d.position + sp.offset;
-            e.velocity = d.velocity;
-            e.radius = sp.radius;
-            addParticle(w, e, mat, int(c));
-            w.effMass.back() = cl.mass;
-            cl.members.push_back(int(w.size() - 1));
-            cl.bodyOffsets.push_back(sp.offset - com);
-        }
-        w.clumps.push_back(cl);
-    }
-
-    for (size_t g = 0; g < s.particles.size(); ++g) {
-        const ParticleGroupDef& d = s.particles[g];
-        const int mat = materialIndex(s, d.material, "particles." + std::to_string(g));
-        switch (d.kind) {
-            case ParticleGroupDef::Kind::List:
-                for (const ParticleEntry& e : d.entries) addParticle(w, e, mat, -1);
-                break;
-            case ParticleGroupDef::Kind::File: {
-                if (d.file.empty())
-                    throw InputError(s.file + ": particles." + std::to_string(g) + ": the bed scene '" + d.bedScene +
-                                     "' has not been run (sandbox run does that first)");
-                std::vector<const Tool*> carve;
-                for (const std::string& name : d.carveTools)
-                    for (const Tool& t : w.tools)
-                        if (t.def.name == name) carve.push_back(&t);
-                for (const ParticleEntry& e : readParticleCsv(d.file)) {
-                    bool removed = false;
-                    for (const Tool* t : carve) removed = removed || insideSweptTool(*t, e.position, e.radius);
-                    if (!removed) addParticle(w, e, mat, -1);
-                }
-                break;
-            }
-            case ParticleGroupDef::Kind::Fill: fillBox(w, s, d, mat, g); break;
-        }
-    }
-    const size_t n = w.size();
-    w.invEffMass.resize(n);
-    for (size_t i = 0; i < n; ++i) w.invEffMass[i] = 1.0 / w.effMass[i];
-    w.force.assign(n, Vec3::Zero());
-    w.torque.assign(n, Vec3::Zero());
-    w.toolContacts.assign(n, {});
-
-    // Every pair that can meet needs its interaction entry (no silent defaults for physics).
+/// Every pair that can meet needs its interaction entry (no silent defaults for physics).
+void checkPairsDefined(const World& w, const Scene& s) {
     std::vector<char> used(w.nMaterials, 0);
     for (uint16_t m : w.material) used[m] = 1;
     for (int a = 0; a < w.nMaterials; ++a) {
@@ -373,6 +374,29 @@ World buildWorld(const Scene& s) {
                                  "' can touch '" + w.materials[b].name + "')");
         }
     }
+}
+}  // namespace
+
+World buildWorld(const Scene& s) {
+    World w;
+    addMaterialPairs(w, s);
+    w.gravity = s.gravity;
+    w.fluid = s.fluid;
+    w.dt = s.time.dt;
+
+    for (size_t t = 0; t < s.tools.size(); ++t) w.tools.push_back(makeTool(s, t));
+
+    // Clumps first, so random fills avoid them.
+    for (size_t c = 0; c < s.clumps.size(); ++c) addClump(w, s, c);
+    for (size_t g = 0; g < s.particles.size(); ++g) addParticleGroup(w, s, g);
+    const size_t n = w.size();
+    w.invEffMass.resize(n);
+    for (size_t i = 0; i < n; ++i) w.invEffMass[i] = 1.0 / w.effMass[i];
+    w.force.assign(n, Vec3::Zero());
+    w.torque.assign(n, Vec3::Zero());
+    w.toolContacts.assign(n, {});
+
+    checkPairsDefined(w, s);
     return w;
 }
 

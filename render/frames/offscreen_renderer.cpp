@@ -187,6 +187,14 @@ struct OffscreenRenderer::Impl {
     std::vector<SphereVertex> spheres;
     std::vector<MeshVertex> meshVertices;
 
+    // The steps of render(), in their order.
+    void spheresToCamera(const PinholeCamera& camera, const FrameContent& content, DepthRange& depth);
+    void appendMesh(const PinholeCamera& camera, const MeshDraw& d, DepthRange& depth);
+    void clearAndDrawMeshes(const Rgb8& bg, const std::array<float, 16>& proj);
+    void collectSpheres(const PinholeCamera& camera, const FrameContent& content);
+    void drawSpheres(const PinholeCamera& camera, const std::array<float, 16>& proj, float depthA, float depthB);
+    Image readImage() const;
+
     void makeCurrent() {
         if (!OSMesaMakeCurrent(context, buffer.data(), GL_UNSIGNED_BYTE, width, height))
             throw std::runtime_error("OSMesaMakeCurrent failed for a " + std::to_string(width) + " x " +
@@ -283,102 +291,100 @@ std::string OffscreenRenderer::glDescription() const {
     return str(GL_RENDERER) + ", " + str(GL_VERSION);
 }
 
-Image OffscreenRenderer::render(const PinholeCamera& camera, const FrameContent& content) {
-    Impl& m = *impl_;
-    if (camera.width != m.width || camera.height != m.height)
+namespace {
+void checkFrameInputs(int width, int height, const PinholeCamera& camera, const FrameContent& content) {
+    if (camera.width != width || camera.height != height)
         throw std::invalid_argument("OffscreenRenderer::render: camera '" + camera.name + "' is " +
                                     std::to_string(camera.width) + " x " + std::to_string(camera.height) +
-                                    " px, the renderer " + std::to_string(m.width) + " x " + std::to_string(m.height));
+                                    " px, the renderer " + std::to_string(width) + " x " + std::to_string(height));
     const size_t nSpheres = content.sphereCenters.size();
     if (content.sphereRadii.size() != nSpheres || content.sphereColors.size() != nSpheres)
         throw std::invalid_argument("OffscreenRenderer::render: " + std::to_string(nSpheres) + " sphere centres but " +
                                     std::to_string(content.sphereRadii.size()) + " radii and " +
                                     std::to_string(content.sphereColors.size()) + " colours");
-    DepthRange depth;
+}
+}  // namespace
 
-    // Spheres → camera frame. The depth range covers every sphere that can be seen, drawn or culled, so
-    // that culling cannot change the depth mapping (and hence a pixel).
-    m.centersCam.resize(nSpheres);
+void OffscreenRenderer::Impl::spheresToCamera(const PinholeCamera& camera, const FrameContent& content,
+                                              DepthRange& depth) {
+    // The depth range covers every sphere that can be seen, drawn or culled, so that culling cannot
+    // change the depth mapping (and hence a pixel).
+    const size_t nSpheres = content.sphereCenters.size();
+    centersCam.resize(nSpheres);
     for (size_t i = 0; i < nSpheres; ++i) {
         const double r = content.sphereRadii[i];
-        const Vec3& c = m.centersCam[i] = camera.toCamera(content.sphereCenters[i]);
+        const Vec3& c = centersCam[i] = camera.toCamera(content.sphereCenters[i]);
         if (r > 0.0 && std::isfinite(r) && c.allFinite() && c.z() + r > 0.0)
             depth.extend(c.z() - 3.0 * r, c.z() + 3.0 * r);  // the impostor quad leans up to ~2 r in z
     }
+}
 
-    // Meshes → camera frame, one vertex per triangle corner.
-    m.meshVertices.clear();
-    for (const MeshDraw& d : content.meshes) {
-        if (!d.mesh) throw std::invalid_argument("OffscreenRenderer::render: MeshDraw without a mesh");
-        const TriMesh& mesh = *d.mesh;
-        const Mat3 Rc = camera.R * d.rotation;              // mesh frame → camera frame
-        const Vec3 tc = camera.R * d.origin + camera.t;
-        std::vector<Vec3> p(mesh.vertices.size());
-        for (size_t k = 0; k < p.size(); ++k) {
-            p[k] = Rc * mesh.vertices[k] + tc;
-            depth.extend(p[k].z(), p[k].z());
-        }
-        std::vector<Vec3> vertexNormal;
-        if (d.smooth) {
-            vertexNormal.assign(p.size(), Vec3::Zero());
-            for (const auto& tri : mesh.triangles) {
-                const Vec3 n = (p[tri[1]] - p[tri[0]]).cross(p[tri[2]] - p[tri[0]]);  // |n| = 2 · area
-                for (int v : tri) vertexNormal[v] += n;
-            }
-        }
+void OffscreenRenderer::Impl::appendMesh(const PinholeCamera& camera, const MeshDraw& d, DepthRange& depth) {
+    if (!d.mesh) throw std::invalid_argument("OffscreenRenderer::render: MeshDraw without a mesh");
+    const TriMesh& mesh = *d.mesh;
+    const Mat3 Rc = camera.R * d.rotation;              // mesh frame → camera frame
+    const Vec3 tc = camera.R * d.origin + camera.t;
+    std::vector<Vec3> p(mesh.vertices.size());
+    for (size_t k = 0; k < p.size(); ++k) {
+        p[k] = Rc * mesh.vertices[k] + tc;
+        depth.extend(p[k].z(), p[k].z());
+    }
+    std::vector<Vec3> vertexNormal;
+    if (d.smooth) {
+        vertexNormal.assign(p.size(), Vec3::Zero());
         for (const auto& tri : mesh.triangles) {
-            const Vec3 face = (p[tri[1]] - p[tri[0]]).cross(p[tri[2]] - p[tri[0]]);
-            for (int v : tri) {
-                Vec3 n = d.smooth ? vertexNormal[v] : face;
-                const double len = n.norm();
-                n = len > 0.0 ? Vec3(n / len) : Vec3(0, 0, -1);
-                MeshVertex mv;
-                toFloat3(p[v], mv.position);
-                toFloat3(n, mv.normal);
-                mv.color[0] = d.color.r;
-                mv.color[1] = d.color.g;
-                mv.color[2] = d.color.b;
-                mv.color[3] = 255;
-                m.meshVertices.push_back(mv);
-            }
+            const Vec3 n = (p[tri[1]] - p[tri[0]]).cross(p[tri[2]] - p[tri[0]]);  // |n| = 2 · area
+            for (int v : tri) vertexNormal[v] += n;
         }
     }
+    for (const auto& tri : mesh.triangles) {
+        const Vec3 face = (p[tri[1]] - p[tri[0]]).cross(p[tri[2]] - p[tri[0]]);
+        for (int v : tri) {
+            Vec3 n = d.smooth ? vertexNormal[v] : face;
+            const double len = n.norm();
+            n = len > 0.0 ? Vec3(n / len) : Vec3(0, 0, -1);
+            MeshVertex mv;
+            toFloat3(p[v], mv.position);
+            toFloat3(n, mv.normal);
+            mv.color[0] = d.color.r;
+            mv.color[1] = d.color.g;
+            mv.color[2] = d.color.b;
+            mv.color[3] = 255;
+            meshVertices.push_back(mv);
+        }
+    }
+}
 
-    const auto [zNear, zFar] = depth.nearFar();
-    const std::array<float, 16> proj = pinholeClipMatrix(camera, zNear, zFar);
-    const float depthA = static_cast<float>((zFar + zNear) / (zFar - zNear));
-    const float depthB = static_cast<float>(-2.0 * zFar * zNear / (zFar - zNear));
-
-    m.makeCurrent();
-    const Rgb8 bg = content.background;
+void OffscreenRenderer::Impl::clearAndDrawMeshes(const Rgb8& bg, const std::array<float, 16>& proj) {
     glClearColor(bg.r / 255.0f, bg.g / 255.0f, bg.b / 255.0f, 1.0f);
     glClearDepth(1.0);
     glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
-    if (!m.meshVertices.empty()) {
-        glUseProgram(m.meshProgram);
-        glUniformMatrix4fv(glGetUniformLocation(m.meshProgram, "u_proj"), 1, GL_FALSE, proj.data());
-        glUniform2f(glGetUniformLocation(m.meshProgram, "u_shading"), shaders::kAmbient, shaders::kDiffuse);
-        glBindVertexArray(m.meshVao);
-        glBindBuffer(GL_ARRAY_BUFFER, m.meshVbo);
-        glBufferData(GL_ARRAY_BUFFER, static_cast<GLsizeiptr>(m.meshVertices.size() * sizeof(MeshVertex)),
-                     m.meshVertices.data(), GL_STREAM_DRAW);
-        glDrawArrays(GL_TRIANGLES, 0, static_cast<GLsizei>(m.meshVertices.size()));
+    if (!meshVertices.empty()) {
+        glUseProgram(meshProgram);
+        glUniformMatrix4fv(glGetUniformLocation(meshProgram, "u_proj"), 1, GL_FALSE, proj.data());
+        glUniform2f(glGetUniformLocation(meshProgram, "u_shading"), shaders::kAmbient, shaders::kDiffuse);
+        glBindVertexArray(meshVao);
+        glBindBuffer(GL_ARRAY_BUFFER, meshVbo);
+        glBufferData(GL_ARRAY_BUFFER, static_cast<GLsizeiptr>(meshVertices.size() * sizeof(MeshVertex)),
+                     meshVertices.data(), GL_STREAM_DRAW);
+        glDrawArrays(GL_TRIANGLES, 0, static_cast<GLsizei>(meshVertices.size()));
     }
-    // llvmpipe's threads rasterise the clear and the meshes while this thread culls the spheres.
-    glFlush();
+}
 
+void OffscreenRenderer::Impl::collectSpheres(const PinholeCamera& camera, const FrameContent& content) {
     // Spheres to draw, in the caller's order. Skipped: non-positive or non-finite radius, entirely
     // behind the camera, containing the eye (no outside view of them exists), or hidden behind nearer
     // spheres. (A sphere whose centre is behind the camera but which reaches in front of it has its
     // impostor quad behind the eye and is not drawn; cameras sit outside the particle cloud.)
-    m.hidden.assign(nSpheres, 0);
-    if (m.occlusionCulling) m.hidden = findHiddenSpheres(camera, m.centersCam, content.sphereRadii);
-    m.spheres.clear();
-    m.spheres.reserve(nSpheres);
+    const size_t nSpheres = content.sphereCenters.size();
+    hidden.assign(nSpheres, 0);
+    if (occlusionCulling) hidden = findHiddenSpheres(camera, centersCam, content.sphereRadii);
+    spheres.clear();
+    spheres.reserve(nSpheres);
     for (size_t i = 0; i < nSpheres; ++i) {
         const double r = content.sphereRadii[i];
-        const Vec3& c = m.centersCam[i];
-        if (m.hidden[i] || !(r > 0.0) || !std::isfinite(r) || !c.allFinite() || c.z() + r <= 0.0 ||
+        const Vec3& c = centersCam[i];
+        if (hidden[i] || !(r > 0.0) || !std::isfinite(r) || !c.allFinite() || c.z() + r <= 0.0 ||
             c.norm() <= r * 1.0001)
             continue;
         SphereVertex s;
@@ -389,41 +395,73 @@ Image OffscreenRenderer::render(const PinholeCamera& camera, const FrameContent&
         s.color[1] = col.g;
         s.color[2] = col.b;
         s.color[3] = 255;
-        m.spheres.push_back(s);
+        spheres.push_back(s);
     }
-    m.stats = {nSpheres, m.spheres.size()};
-    if (!m.spheres.empty()) {
-        glUseProgram(m.sphereProgram);
-        glUniformMatrix4fv(glGetUniformLocation(m.sphereProgram, "u_proj"), 1, GL_FALSE, proj.data());
-        glUniform4f(glGetUniformLocation(m.sphereProgram, "u_intrinsics"), static_cast<float>(camera.fx),
-                    static_cast<float>(camera.fy), static_cast<float>(camera.cx), static_cast<float>(camera.cy));
-        glUniform1f(glGetUniformLocation(m.sphereProgram, "u_height"), static_cast<float>(camera.height));
-        glUniform2f(glGetUniformLocation(m.sphereProgram, "u_depthAB"), depthA, depthB);
-        glUniform2f(glGetUniformLocation(m.sphereProgram, "u_shading"), shaders::kAmbient, shaders::kDiffuse);
-        glBindVertexArray(m.sphereVao);
-        glBindBuffer(GL_ARRAY_BUFFER, m.sphereVbo);
-        glBufferData(GL_ARRAY_BUFFER, static_cast<GLsizeiptr>(m.spheres.size() * sizeof(SphereVertex)),
-                     m.spheres.data(), GL_STREAM_DRAW);
-        glDrawArraysInstanced(GL_TRIANGLE_STRIP, 0, 4, static_cast<GLsizei>(m.spheres.size()));
-    }
-    glBindVertexArray(0);
-    glFinish();
-    checkGl("render");
+    stats = {nSpheres, spheres.size()};
+}
 
+void OffscreenRenderer::Impl::drawSpheres(const PinholeCamera& camera, const std::array<float, 16>& proj,
+                                          float depthA, float depthB) {
+    if (spheres.empty()) return;
+    glUseProgram(sphereProgram);
+    glUniformMatrix4fv(glGetUniformLocation(sphereProgram, "u_proj"), 1, GL_FALSE, proj.data());
+    glUniform4f(glGetUniformLocation(sphereProgram, "u_intrinsics"), static_cast<float>(camera.fx),
+                static_cast<float>(camera.fy), static_cast<float>(camera.cx), static_cast<float>(camera.cy));
+    glUniform1f(glGetUniformLocation(sphereProgram, "u_height"), static_cast<float>(camera.height));
+    glUniform2f(glGetUniformLocation(sphereProgram, "u_depthAB"), depthA, depthB);
+    glUniform2f(glGetUniformLocation(sphereProgram, "u_shading"), shaders::kAmbient, shaders::kDiffuse);
+    glBindVertexArray(sphereVao);
+    glBindBuffer(GL_ARRAY_BUFFER, sphereVbo);
+    glBufferData(GL_ARRAY_BUFFER, static_cast<GLsizeiptr>(spheres.size() * sizeof(SphereVertex)),
+                 spheres.data(), GL_STREAM_DRAW);
+    glDrawArraysInstanced(GL_TRIANGLE_STRIP, 0, 4, static_cast<GLsizei>(spheres.size()));
+}
+
+Image OffscreenRenderer::Impl::readImage() const {
     // OSMesa's buffer is bottom row first; the Image is top row first.
     Image image;
-    image.width = m.width;
-    image.height = m.height;
-    image.rgb.resize(static_cast<size_t>(m.width) * m.height * 3);
-    for (int row = 0; row < m.height; ++row) {
-        const uint8_t* src = &m.buffer[static_cast<size_t>(m.height - 1 - row) * m.width * 4];
-        uint8_t* dst = &image.rgb[static_cast<size_t>(row) * m.width * 3];
-        for (int x = 0; x < m.width; ++x) {
+    image.width = width;
+    image.height = height;
+    image.rgb.resize(static_cast<size_t>(width) * height * 3);
+    for (int row = 0; row < height; ++row) {
+        const uint8_t* src = &buffer[static_cast<size_t>(height - 1 - row) * width * 4];
+        uint8_t* dst = &image.rgb[static_cast<size_t>(row) * width * 3];
+        for (int x = 0; x < width; ++x) {
             dst[3 * x] = src[4 * x];
             dst[3 * x + 1] = src[4 * x + 1];
             dst[3 * x + 2] = src[4 * x + 2];
         }
     }
+    return image;
+}
+
+Image OffscreenRenderer::render(const PinholeCamera& camera, const FrameContent& content) {
+    Impl& m = *impl_;
+    checkFrameInputs(m.width, m.height, camera, content);
+    DepthRange depth;
+
+    // Spheres → camera frame; meshes → camera frame, one vertex per triangle corner.
+    m.spheresToCamera(camera, content, depth);
+    m.meshVertices.clear();
+    for (const MeshDraw& d : content.meshes) m.appendMesh(camera, d, depth);
+
+    const auto [zNear, zFar] = depth.nearFar();
+    const std::array<float, 16> proj = pinholeClipMatrix(camera, zNear, zFar);
+    const float depthA = static_cast<float>((zFar + zNear) / (zFar - zNear));
+    const float depthB = static_cast<float>(-2.0 * zFar * zNear / (zFar - zNear));
+
+    m.makeCurrent();
+    const Rgb8 bg = content.background;
+    m.clearAndDrawMeshes(bg, proj);
+    // llvmpipe's threads rasterise the clear and the meshes while this thread culls the spheres.
+    glFlush();
+    m.collectSpheres(camera, content);
+    m.drawSpheres(camera, proj, depthA, depthB);
+    glBindVertexArray(0);
+    glFinish();
+    checkGl("render");
+
+    Image image = m.readImage();
     if (!content.overlayLines.empty()) drawOverlayLines(image, content.overlayLines, bg);
     if (content.colorBar) drawColorBar(image, *content.colorBar, bg);
     return image;

@@ -60,6 +60,55 @@ std::string emitFlow(const YAML::Node& n) {
     return e.c_str();
 }
 
+/// The parameter `name` (its map pn) of a sweep whose definition so far is d; scene is the base scene with
+/// the sweep's `set:` applied, where the parameter's key must hold a number.
+SweepParameter parseParameter(const std::string& name, const YamlNode& pn, const SweepDef& d,
+                              const std::string& method, const YamlDocument& scene) {
+    pn.expectMap({"key", "range", "levels", "base", "scale"});
+    SweepParameter p;
+    p.name = name;
+    p.key = pn.requireString("key", "scene key path, e.g. interactions.1.friction");
+    const YAML::Node inScene = nodeAt(scene.root().raw(), p.key);
+    if (!inScene || !inScene.IsScalar())
+        pn.at("key", "").fail("the base scene '" + d.baseScene + "' has no number at '" + p.key +
+                              "' (a parameter must replace an existing value)");
+    const YamlNode sceneValue(inScene, std::make_shared<YamlSource>(YamlSource{d.baseScene, {}}), p.key,
+                              inScene.Mark());
+    const double sceneBase = sceneValue.asDouble();
+    {
+        const std::string t = inScene.Scalar();
+        p.integer = t.find_first_of(".eE") == std::string::npos;
+    }
+    for (const auto& other : d.parameters)
+        if (other.key == p.key) pn.at("key", "").fail("key '" + p.key + "' is already varied by '" + other.name + "'");
+    if (auto s = pn.optionalEnum("scale", {"linear", "log"})) p.logScale = *s == "log";
+    if (auto r = pn.find("range")) {
+        r->expectSequence();
+        if (r->size() != 2) r->failExpected("[low, high]");
+        p.lo = r->items()[0].asDouble();
+        p.hi = r->items()[1].asDouble();
+        if (!(p.lo < p.hi)) r->failExpected("[low, high] with low < high");
+        if (p.logScale && p.lo <= 0) r->failExpected("a positive range for scale: log");
+        p.hasRange = true;
+    }
+    if (auto l = pn.find("levels")) {
+        if (d.method != SweepMethod::Oat)
+            l->fail("levels are for method 'oat'; " + method + " samples the parameter's range: give 'range'");
+        l->expectSequence();
+        if (l->size() < 1) l->failExpected("at least one level");
+        for (const YamlNode& v : l->items()) p.levels.push_back(v.asDouble());
+    } else if (p.hasRange && d.method == SweepMethod::Oat) {
+        p.levels = {p.lo, p.hi};
+    }
+    if (d.method == SweepMethod::Oat && p.levels.empty())
+        pn.fail("missing 'levels' or 'range' (the values one-at-a-time moves the parameter to)");
+    if (d.method != SweepMethod::Oat && !p.hasRange) pn.fail("missing 'range' ([low, high], " + method + " samples it)");
+    p.base = pn.has("base") ? pn.at("base", "").asDouble() : sceneBase;
+    if (d.method != SweepMethod::Oat && pn.has("base"))
+        pn.at("base", "").fail("'base' is for method 'oat' only");
+    return p;
+}
+
 }  // namespace
 
 SweepDef loadSweep(const std::string& path, const std::vector<std::string>& extraSets) {
@@ -88,51 +137,7 @@ SweepDef loadSweep(const std::string& path, const std::vector<std::string>& extr
     const YamlNode params = root.at("parameters", "the parameters to vary: NAME: {key, range or levels}");
     params.expectAnyMap();
     if (params.entries().empty()) params.failExpected("at least one parameter");
-    for (const auto& [name, pn] : params.entries()) {
-        pn.expectMap({"key", "range", "levels", "base", "scale"});
-        SweepParameter p;
-        p.name = name;
-        p.key = pn.requireString("key", "scene key path, e.g. interactions.1.friction");
-        const YAML::Node inScene = nodeAt(scene.root().raw(), p.key);
-        if (!inScene || !inScene.IsScalar())
-            pn.at("key", "").fail("the base scene '" + d.baseScene + "' has no number at '" + p.key +
-                                  "' (a parameter must replace an existing value)");
-        const YamlNode sceneValue(inScene, std::make_shared<YamlSource>(YamlSource{d.baseScene, {}}), p.key,
-                                  inScene.Mark());
-        const double sceneBase = sceneValue.asDouble();
-        {
-            const std::string t = inScene.Scalar();
-            p.integer = t.find_first_of(".eE") == std::string::npos;
-        }
-        for (const auto& other : d.parameters)
-            if (other.key == p.key) pn.at("key", "").fail("key '" + p.key + "' is already varied by '" + other.name + "'");
-        if (auto s = pn.optionalEnum("scale", {"linear", "log"})) p.logScale = *s == "log";
-        if (auto r = pn.find("range")) {
-            r->expectSequence();
-            if (r->size() != 2) r->failExpected("[low, high]");
-            p.lo = r->items()[0].asDouble();
-            p.hi = r->items()[1].asDouble();
-            if (!(p.lo < p.hi)) r->failExpected("[low, high] with low < high");
-            if (p.logScale && p.lo <= 0) r->failExpected("a positive range for scale: log");
-            p.hasRange = true;
-        }
-        if (auto l = pn.find("levels")) {
-            if (d.method != SweepMethod::Oat)
-                l->fail("levels are for method 'oat'; " + method + " samples the parameter's range: give 'range'");
-            l->expectSequence();
-            if (l->size() < 1) l->failExpected("at least one level");
-            for (const YamlNode& v : l->items()) p.levels.push_back(v.asDouble());
-        } else if (p.hasRange && d.method == SweepMethod::Oat) {
-            p.levels = {p.lo, p.hi};
-        }
-        if (d.method == SweepMethod::Oat && p.levels.empty())
-            pn.fail("missing 'levels' or 'range' (the values one-at-a-time moves the parameter to)");
-        if (d.method != SweepMethod::Oat && !p.hasRange) pn.fail("missing 'range' ([low, high], " + method + " samples it)");
-        p.base = pn.has("base") ? pn.at("base", "").asDouble() : sceneBase;
-        if (d.method != SweepMethod::Oat && pn.has("base"))
-            pn.at("base", "").fail("'base' is for method 'oat' only");
-        d.parameters.push_back(p);
-    }
+    for (const auto& [name, pn] : params.entries()) d.parameters.push_back(parseParameter(name, pn, d, method, scene));
 
     const YamlNode metrics = root.at("metrics", "NAME: path into metrics.json, e.g. velocity: metrics.speed.mean");
     metrics.expectAnyMap();

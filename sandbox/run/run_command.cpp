@@ -563,7 +563,6 @@ int runScene(const RunOptions& opt) {
     return end.exitCode;
 }
 
-
 int checkScene(const CheckOptions& opt) {
     Scene scene = loadScene(opt.scenePath, opt.overrides);
     if (!prepareBeds(scene, BedRunner{}, true)) {

@@ -1,4 +1,5 @@
 #pragma once
+#include <cstddef>
 // The world: particle arrays (structure of arrays, indexed by particle id), rigid clumps, tools and the
 // material-pair table. Built once from a validated Scene (world_build.cpp); the step loop
 // (simulation.cpp) mutates it. Plain data: no behaviour lives here.
@@ -18,6 +19,9 @@ struct ToolContact {
     int triangle = -1;       ///< -1 for an analytic plane
     uint8_t feature = 0;     ///< TriFeature of the mesh hit
     bool active = false;     ///< touched this step
+    // The bytes the compiler would leave as padding before `history`, named and zeroed: restart files
+    // write contacts as raw bytes, and uninitialised padding made two identical runs' restarts differ.
+    uint8_t unused[6] = {};
     ContactHistory history;
     Vec3 normal = Vec3::Zero();  ///< last contact normal (tool → particle), for history hand-over
     Vec3 point = Vec3::Zero();   ///< contact point on the tool surface, world [m]
@@ -25,6 +29,8 @@ struct ToolContact {
     Vec3 torque = Vec3::Zero();  ///< torque on the particle about its centre this step [N·m]
     Vec3 couple = Vec3::Zero();  ///< pure couple on the tool (rolling resistance) [N·m]
 };
+static_assert(offsetof(ToolContact, history) == 16 && sizeof(ToolContact) == 16 + sizeof(ContactHistory) + 5 * sizeof(Vec3),
+              "ToolContact has padding: restart files would hold uninitialised bytes");
 
 /// A rigid body made of glued spheres. Members are ordinary particles whose state is slaved to it.
 struct Clump {

@@ -758,20 +758,9 @@ TEST_CASE("mesh collider: empty mesh, invalid mesh, degenerate inputs") {
     CHECK(moved.mesh().triangles.size() == 12);
 }
 
-TEST_CASE("Bullet: double-precision self-check and scale settings") {
-    // Reference: exact AABB of a sphere (stack.md: a float/double mix-up returns 0.0 or 1.0).
+TEST_CASE("Bullet: double-precision self-check") {
+    // Reference: exact AABB of a sphere (a float/double mix-up returns 0.0 or 1.0, docs/bullet.md).
     std::string why;
     CHECK(bulletPrecisionSelfCheck(&why));
     CHECK(why.empty());
-    const BulletScaleSettings saved = bulletScaleSettings();
-    configureBulletForScale(1e-3);
-    const BulletScaleSettings s = bulletScaleSettings();
-    CHECK(s.contactBreakingThreshold == doctest::Approx(1e-4).epsilon(1e-12));
-    CHECK(s.dbvtMargin == doctest::Approx(1e-4).epsilon(1e-12));
-    CHECK(s.shapeMargin == doctest::Approx(1e-4).epsilon(1e-12));
-    CHECK(bulletShapeMargin() == s.shapeMargin);
-    CHECK_THROWS_AS(configureBulletForScale(0.0), std::invalid_argument);
-    CHECK_THROWS_AS(configureBulletForScale(std::nan("")), std::invalid_argument);
-    setBulletScaleSettings(saved);  // process globals: leave them as found
-    CHECK(bulletScaleSettings().dbvtMargin == saved.dbvtMargin);
 }

@@ -9,7 +9,6 @@
 
 #include "sandbox/core/atomic_file.h"
 #include "sandbox/core/binary_blob.h"
-#include "sandbox/geometry/bullet_settings.h"
 #include "sandbox/core/parallel_loop.h"
 #include "sandbox/core/errors.h"
 #include "sandbox/engine/fluid_drag.h"
@@ -17,21 +16,6 @@
 #include "sandbox/engine/world_build.h"
 
 namespace rasp {
-
-namespace {
-/// Smallest sphere radius the scene names (lists, fills, clumps); file groups are not read here.
-double smallestRadius(const Scene& s) {
-    double r = 1e300;
-    for (const auto& g : s.particles) {
-        for (const auto& e : g.entries) r = std::min(r, e.radius);
-        if (g.kind == ParticleGroupDef::Kind::Fill)
-            r = std::min(r, g.radius.kind == RadiusDist::Kind::Constant ? g.radius.value : g.radius.min);
-    }
-    for (const auto& c : s.clumps)
-        for (const auto& sp : c.spheres) r = std::min(r, sp.radius);
-    return r < 1e300 ? r : 5e-4;  // a file-only scene: the 1 mm particles this sandbox is for
-}
-}  // namespace
 
 Simulation::Simulation(const Scene& scene) : scene_(scene) {
     if (scene_.threads > 0) omp_set_num_threads(scene_.threads);
@@ -42,8 +26,6 @@ Simulation::Simulation(const Scene& scene) : scene_(scene) {
         throw InputError(scene_.file + ": contact_model: unknown model '" + scene_.contactModel +
                          "'; registered models: " + names);
     }
-    // Bullet's metre-sized globals, set for the particle size before any mesh is built (bullet_settings.h).
-    configureBulletForScale(smallestRadius(scene_));
     world_ = buildWorld(scene_);
     checkTimeStep(scene_, world_);
     // Skin: by default a quarter of the largest radius; a settled bed then rebuilds rarely. A fast flow

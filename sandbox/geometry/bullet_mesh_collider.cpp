@@ -9,7 +9,6 @@
 #include <cstdint>
 #include <stdexcept>
 
-#include "sandbox/geometry/bullet_settings.h"
 #include "sandbox/geometry/mesh_collider.h"
 
 static_assert(sizeof(btScalar) == 8, "Bullet must be built and included with BT_USE_DOUBLE_PRECISION (bullet-float64)");
@@ -200,7 +199,6 @@ MeshCollider::MeshCollider(TriMesh mesh) : impl_(std::make_unique<Impl>()) {
     impl_->shape = std::make_unique<btBvhTriangleMeshShape>(impl_->arrays.get(), /*useQuantizedAabbCompression=*/true,
                                                             /*buildBvh=*/false);
     impl_->shape->setOptimizedBvh(impl_->bvh.get());
-    impl_->shape->setMargin(btScalar(bulletShapeMargin()));
 }
 
 MeshCollider::~MeshCollider() = default;

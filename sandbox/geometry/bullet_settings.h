@@ -1,38 +1,18 @@
 #pragma once
-// The one place where Bullet's metre-sized constants are adapted to the particle size, plus a start-up
-// check that the Bullet headers and libraries agree on double precision. No Bullet types here.
+// A start-up check that the Bullet headers and libraries agree on double precision. No Bullet types here.
+//
+// Bullet's metre-sized globals (gContactBreakingThreshold, gDbvtMargin) and shape margins are not set
+// anywhere: they are read by btCollisionWorld, btCollisionDispatcher, the persistent manifolds,
+// btDbvtBroadphase and btConcaveShape::getAabb, none of which we call. Our only Bullet query is
+// btBvhTriangleMeshShape::processAllTriangles with a box we compute, which reads neither
+// (docs/bullet.md).
 #include <string>
 
 namespace rasp {
 
-/// Sets Bullet's absolute length globals for particles of characteristic size `lengthScale` [m]
-/// (pass the smallest particle radius): gContactBreakingThreshold, gDbvtMargin and the collision
-/// margin given to our Bullet shapes (bulletShapeMargin()), each = kBulletLengthFraction × lengthScale.
-/// Call once at start-up, before shapes are built and before any thread queries Bullet (these are
-/// process globals). Throws std::invalid_argument unless lengthScale is finite and > 0.
-void configureBulletForScale(double lengthScale);
-
-constexpr double kBulletLengthFraction = 0.1;
-
-/// Values currently in effect (read back from Bullet's globals) [m].
-struct BulletScaleSettings {
-    double contactBreakingThreshold;
-    double dbvtMargin;
-    double shapeMargin;
-};
-BulletScaleSettings bulletScaleSettings();
-/// Sets the three values directly (e.g. to restore what bulletScaleSettings() returned). Same threading
-/// rule as configureBulletForScale. Throws std::invalid_argument for negative or non-finite values.
-void setBulletScaleSettings(const BulletScaleSettings& s);
-
-/// Collision margin for the Bullet shapes we build [m] (0 until configureBulletForScale is called,
-/// Bullet's own default for triangle-mesh shapes). Only pads broadphase boxes: our narrowphase is
-/// exact and never uses it as geometry.
-double bulletShapeMargin();
-
 /// Builds a btSphereShape of radius 0.5e-3 at (1, 2, 3) and checks its AABB to 1e-12 m. A float/double
-/// mix-up between headers and libraries links silently and returns garbage (../shared/reference/stack.md);
-/// this catches it. On failure returns false and, if `why` is given, explains.
+/// mix-up between headers and libraries links silently and returns garbage (docs/bullet.md); this
+/// catches it. On failure returns false and, if `why` is given, explains.
 bool bulletPrecisionSelfCheck(std::string* why = nullptr);
 
 }  // namespace rasp

@@ -12,9 +12,8 @@ namespace rasp {
 
 class MeshCollider {
 public:
-    /// Builds the bounding-volume hierarchy over `mesh` (local frame, [m]). The shape's Bullet margin is
-    /// bulletShapeMargin() at construction time. Throws std::invalid_argument for out-of-range indices
-    /// or non-finite vertices. An empty mesh is allowed and never reports contacts.
+    /// Builds the bounding-volume hierarchy over `mesh` (local frame, [m]). Throws std::invalid_argument
+    /// for out-of-range indices or non-finite vertices. An empty mesh is allowed and never reports contacts.
     explicit MeshCollider(TriMesh mesh);
     ~MeshCollider();
     MeshCollider(MeshCollider&&) noexcept;

@@ -120,7 +120,7 @@ add_dependencies(rasp_tests sandbox)
 target_compile_definitions(rasp_tests PRIVATE RASP_SANDBOX_EXE="$<TARGET_FILE:sandbox>" RASP_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
 doctest_discover_tests(rasp_tests WORKING_DIRECTORY ${CMAKE_SOURCE_DIR} ADD_LABELS 1)
 
-add_executable(rasp_bench bench/neighbor_bench.cpp bench/render_bench.cpp)
+add_executable(rasp_bench bench/broadphase_bench.cpp bench/neighbor_bench.cpp bench/render_bench.cpp)
 target_link_libraries(rasp_bench PRIVATE rasp_run)
 
 # The plotting scripts (matplotlib) on synthetic metrics: every PNG is written and valid.

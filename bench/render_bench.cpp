@@ -104,11 +104,13 @@ int renderBench(int frames) {
 }  // namespace
 
 int neighborBench(int argc, char** argv);  // bench/neighbor_bench.cpp
+int broadphaseBench(int argc, char** argv);  // bench/broadphase_bench.cpp
 
 int main(int argc, char** argv) {
     const std::string what = argc > 1 ? argv[1] : "";
     if (what == "render") return renderBench(argc > 2 ? std::max(1, std::atoi(argv[2])) : 30);
     if (what == "neighbors") return neighborBench(argc, argv);
-    std::fprintf(stderr, "usage: rasp_bench render [FRAMES] | rasp_bench neighbors [BED.csv] [BUILDS]\n");
+    if (what == "broadphase") return broadphaseBench(argc, argv);
+    std::fprintf(stderr, "usage: rasp_bench render [FRAMES] | rasp_bench neighbors [BED.csv] [BUILDS] | rasp_bench broadphase ...\n");
     return 2;
 }

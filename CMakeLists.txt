@@ -109,6 +109,7 @@ add_executable(rasp_tests
   tests/test_scene_errors.cpp
   tests/test_sensitivity.cpp
   tests/test_statistics.cpp
+  tests/test_subprocess.cpp
   tests/test_sweep.cpp
   tests/test_tool_candidates.cpp
   tests/test_tool_motion.cpp

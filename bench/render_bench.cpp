@@ -13,6 +13,7 @@
 #include <chrono>
 #include <cstdio>
 #include <cstdlib>
+#include <filesystem>
 #include <random>
 #include <string>
 
@@ -86,7 +87,7 @@ int renderBench(int frames) {
     const RenderStats stats = renderer.lastStats();
     const Image img = renderer.render(cam, fc);
     const std::string png = "out/bench/render_bench.png";
-    std::system("mkdir -p out/bench");
+    std::filesystem::create_directories("out/bench");
     const auto tp = std::chrono::steady_clock::now();
     writePng(img, png);
     const double pngSeconds = seconds(tp);

@@ -9,6 +9,7 @@
 
 #include "sandbox/core/atomic_file.h"
 #include "sandbox/core/errors.h"
+#include "sandbox/core/subprocess.h"
 #include "sandbox/scene/scene.h"
 #include "tests/run_helpers.h"
 #include "tests/study_materials.h"
@@ -53,14 +54,9 @@ std::string writeScene(const std::string& dir, const std::string& text = kScene)
     return dir + "/scene.yaml";
 }
 
-std::string command(const std::string& cmd) {
-    std::string out;
-    if (FILE* p = popen(cmd.c_str(), "r")) {
-        char buf[256];
-        while (fgets(buf, sizeof buf, p)) out += buf;
-        pclose(p);
-    }
-    return out;
+std::string command(const std::vector<std::string>& argv) {
+    rasp::ProcessPipe p(argv, rasp::ProcessPipe::Mode::ReadStdout);
+    return p.readAll();
 }
 
 }  // namespace
@@ -86,10 +82,10 @@ TEST_CASE("camera frames are written at the camera rate, not blank, identical on
     // The video: ffprobe counts the frames it decodes and reads the duration (6 frames at 10 fps = 0.6 s).
     const std::string mp4 = dir + "/a/frames/side.mp4";
     REQUIRE(fs::exists(mp4));
-    const std::string n = command("ffprobe -v error -count_frames -select_streams v:0 -show_entries "
-                                  "stream=nb_read_frames -of csv=p=0 '" + mp4 + "'");
+    const std::string n = command({"ffprobe", "-v", "error", "-count_frames", "-select_streams", "v:0",
+                                   "-show_entries", "stream=nb_read_frames", "-of", "csv=p=0", mp4});
     CHECK(std::stoi(n) == frames);
-    const std::string d = command("ffprobe -v error -show_entries format=duration -of csv=p=0 '" + mp4 + "'");
+    const std::string d = command({"ffprobe", "-v", "error", "-show_entries", "format=duration", "-of", "csv=p=0", mp4});
     CHECK(std::stod(d) == doctest::Approx(0.6).epsilon(0.05));
 }
 

@@ -16,6 +16,7 @@
 #include "render/frames/render_command.h"
 #include "sandbox/core/atomic_file.h"
 #include "sandbox/core/errors.h"
+#include "sandbox/core/subprocess.h"
 #include "tests/run_helpers.h"
 #include "tests/study_materials.h"
 
@@ -69,11 +70,10 @@ std::string prepareRun(const std::string& dir) {
 /// RGB pixels of a PNG, decoded by ffmpeg (an independent PNG reader).
 std::vector<unsigned char> decodePng(const std::string& png, int w, int h) {
     std::vector<unsigned char> px(size_t(w) * size_t(h) * 3);
-    const std::string cmd = "ffmpeg -nostdin -v error -i '" + png + "' -f rawvideo -pix_fmt rgb24 -";
-    FILE* p = popen(cmd.c_str(), "r");
-    REQUIRE(p != nullptr);
-    const size_t got = fread(px.data(), 1, px.size(), p);
-    pclose(p);
+    rasp::ProcessPipe p({"ffmpeg", "-nostdin", "-v", "error", "-i", png, "-f", "rawvideo", "-pix_fmt", "rgb24", "-"},
+                        rasp::ProcessPipe::Mode::ReadStdout);
+    const size_t got = p.read(px.data(), px.size());
+    p.close();
     REQUIRE(got == px.size());
     return px;
 }

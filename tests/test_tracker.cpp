@@ -15,6 +15,7 @@
 
 #include "sandbox/core/errors.h"
 #include "sandbox/core/json_writer.h"
+#include "sandbox/core/subprocess.h"
 #include "sandbox/track/track_command.h"
 #include "sandbox/track/track_detect.h"
 #include "sandbox/track/track_frames.h"
@@ -550,9 +551,10 @@ TEST_CASE("tracker command: an MP4 decoded through ffmpeg gives the tracks of it
     const FootageDir f(tmp, 30);
     const std::string mp4 = tmp / "clip.mp4";
     // Lossy H.264 as a camera's recording would be (yuv420p, crf 18).
-    const std::string cmd = "ffmpeg -nostdin -y -loglevel error -framerate 30 -i " + shellQuote(f.dir + "/frame_%06d.png") +
-                            " -c:v libx264 -threads 1 -crf 18 -pix_fmt yuv420p " + shellQuote(mp4);
-    REQUIRE(std::system(cmd.c_str()) == 0);
+    REQUIRE(runProgram({"ffmpeg", "-nostdin", "-y", "-loglevel", "error", "-framerate", "30", "-i",
+                        f.dir + "/frame_%06d.png", "-c:v", "libx264", "-threads", "1", "-crf", "18", "-pix_fmt", "yuv420p",
+                        mp4})
+                .ok());
     // H.264 ringing leaves specks of 3–4 px just above the threshold next to bright particles (the
     // particles cover ~45 px): --min-area 10 drops them, for both inputs alike.
     std::vector<std::string> a = f.args(f.dir, tmp / "png");

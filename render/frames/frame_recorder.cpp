@@ -15,6 +15,7 @@
 #include "sandbox/core/atomic_file.h"
 #include "sandbox/core/binary_blob.h"
 #include "sandbox/core/errors.h"
+#include "sandbox/core/subprocess.h"
 #include "sandbox/geometry/mesh_collider.h"
 
 namespace rasp {
@@ -122,13 +123,15 @@ bool encodeFrameVideo(const std::string& frameDir, const std::string& mp4, doubl
     std::snprintf(rate, sizeof rate, "%.9g", playbackFps);
     // yuv420p (what browsers play) needs even sizes: pad by one pixel if needed. One encoder thread
     // keeps the file identical from run to run.
-    const std::string cmd = std::string("ffmpeg -nostdin -y -loglevel error -framerate ") + rate + " -i '" + frameDir +
-                            "/frame_%06d.png' -c:v libx264 -threads 1 -pix_fmt yuv420p "
-                            "-vf 'pad=ceil(iw/2)*2:ceil(ih/2)*2' -movflags +faststart -fflags +bitexact "
-                            "-flags:v +bitexact '" + tmp + "'";
-    if (std::system(cmd.c_str()) != 0) {
-        std::fprintf(stderr, "warning: ffmpeg failed; the PNG frames in %s are complete. Command: %s\n",
-                     frameDir.c_str(), cmd.c_str());
+    const std::vector<std::string> cmd = {"ffmpeg", "-nostdin", "-y", "-loglevel", "error", "-framerate", rate,
+                                          "-i", frameDir + "/frame_%06d.png", "-c:v", "libx264", "-threads", "1",
+                                          "-pix_fmt", "yuv420p", "-vf", "pad=ceil(iw/2)*2:ceil(ih/2)*2",
+                                          "-movflags", "+faststart", "-fflags", "+bitexact", "-flags:v", "+bitexact",
+                                          tmp};
+    const ExitStatus status = runProgram(cmd);
+    if (!status.ok()) {
+        std::fprintf(stderr, "warning: no video (%s); the PNG frames in %s are complete. Command: %s\n",
+                     describeExit("ffmpeg", status).c_str(), frameDir.c_str(), commandLine(cmd).c_str());
         return false;
     }
     std::error_code ec;

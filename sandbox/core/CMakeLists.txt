@@ -3,6 +3,7 @@
 add_library(rasp_core STATIC
   atomic_file.cpp
   json_writer.cpp
+  subprocess.cpp
   yaml_reader.cpp
   atomic_file.h
   build_info.h
@@ -10,6 +11,7 @@ add_library(rasp_core STATIC
   errors.h
   json_writer.h
   parallel_loop.h
+  subprocess.h
   time_format.h
   types.h
   yaml_reader.h

@@ -7,8 +7,9 @@
 namespace rasp {
 
 /// Runs tools/SCRIPT (a matplotlib plotting script of the source tree) with Debian's python3 and the
-/// given arguments; its output goes to stderr, or nowhere when quiet. Returns "" on success, else the
-/// command line (for a warning: plots are never the only copy of the numbers).
+/// given arguments (no shell: an argument is passed as it is); its output goes to stderr, or nowhere
+/// when quiet. Returns "" on success, else the command line followed by what failed ("  # python3: not
+/// found on PATH"), for a warning: plots are never the only copy of the numbers.
 std::string runPlotScript(const std::string& script, const std::vector<std::string>& args, bool quiet);
 
 }  // namespace rasp

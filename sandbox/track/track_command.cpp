@@ -1,17 +1,18 @@
 #include "sandbox/track/track_command.h"
 
 #include <chrono>
-#include <csignal>
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
 #include <filesystem>
+#include <memory>
 #include <sstream>
 
 #include "render/image/color_map.h"
 #include "render/image/image.h"
 #include "sandbox/core/atomic_file.h"
 #include "sandbox/core/errors.h"
+#include "sandbox/core/subprocess.h"
 #include "sandbox/track/track_frames.h"
 #include "sandbox/track/track_metrics.h"
 
@@ -80,17 +81,19 @@ bool writeOverlay(FrameSource& src, const std::vector<ImageTrack>& tracks, const
     const std::string mp4 = o.outDir + "/overlay.mp4", tmp = o.outDir + "/overlay.tmp.mp4";
     char rate[32];
     std::snprintf(rate, sizeof rate, "%.9g", o.overlayFps);
-    const std::string cmd = "ffmpeg -nostdin -y -loglevel error -f rawvideo -pix_fmt rgb24 -s " +
-                            std::to_string(src.width()) + "x" + std::to_string(src.height()) + " -framerate " + rate +
-                            " -i - -c:v libx264 -threads 1 -pix_fmt yuv420p -vf 'pad=ceil(iw/2)*2:ceil(ih/2)*2' "
-                            "-movflags +faststart -fflags +bitexact -flags:v +bitexact " + shellQuote(tmp);
-    // If ffmpeg dies, writing to its pipe must fail with EPIPE rather than kill us with SIGPIPE.
-    struct SigpipeIgnored {
-        void (*previous)(int) = std::signal(SIGPIPE, SIG_IGN);
-        ~SigpipeIgnored() { std::signal(SIGPIPE, previous); }
-    } sigpipeIgnored;
-    FILE* p = popen(cmd.c_str(), "w");
-    if (!p) return false;
+    const std::vector<std::string> cmd = {
+        "ffmpeg", "-nostdin", "-y", "-loglevel", "error", "-f", "rawvideo", "-pix_fmt", "rgb24", "-s",
+        std::to_string(src.width()) + "x" + std::to_string(src.height()), "-framerate", rate, "-i", "-", "-c:v",
+        "libx264", "-threads", "1", "-pix_fmt", "yuv420p", "-vf", "pad=ceil(iw/2)*2:ceil(ih/2)*2", "-movflags",
+        "+faststart", "-fflags", "+bitexact", "-flags:v", "+bitexact", tmp};
+    // If ffmpeg dies, writing to its pipe fails with EPIPE (ProcessPipe::write never lets SIGPIPE end us).
+    std::unique_ptr<ProcessPipe> p;
+    try {
+        p = std::make_unique<ProcessPipe>(cmd, ProcessPipe::Mode::WriteStdin);
+    } catch (const SubprocessError& e) {
+        std::fprintf(stderr, "[track] warning: no overlay video (%s). Command: %s\n", e.what(), commandLine(cmd).c_str());
+        return false;
+    }
     const int tail = 20;  // frames of history drawn behind each particle
     src.rewind();
     GrayFrame f;
@@ -111,13 +114,15 @@ bool writeOverlay(FrameSource& src, const std::vector<ImageTrack>& tracks, const
                 if (pt.frame == k) drawCircle(im, pt.u, pt.v, 5.0, c);
             }
         }
-        ok = fwrite(im.rgb.data(), 1, im.rgb.size(), p) == im.rgb.size();
+        ok = p->write(im.rgb.data(), im.rgb.size());
     }
-    ok = (pclose(p) == 0) && ok;
+    const ExitStatus status = p->close();
+    ok = status.ok() && ok;
     if (!ok) {
         std::error_code ec;
         fs::remove(tmp, ec);
-        std::fprintf(stderr, "[track] warning: ffmpeg failed writing the overlay video. Command: %s\n", cmd.c_str());
+        std::fprintf(stderr, "[track] warning: ffmpeg failed writing the overlay video (%s). Command: %s\n",
+                     describeExit("ffmpeg", status).c_str(), commandLine(cmd).c_str());
         return false;
     }
     std::error_code ec;

@@ -1,7 +1,5 @@
 #include "sandbox/track/track_frames.h"
 
-#include <sys/wait.h>
-
 #include <algorithm>
 #include <filesystem>
 
@@ -10,12 +8,6 @@
 namespace rasp {
 
 namespace fs = std::filesystem;
-
-std::string shellQuote(const std::string& s) {
-    std::string q = "'";
-    for (char c : s) q += c == '\'' ? std::string("'\\''") : std::string(1, c);
-    return q + "'";
-}
 
 FrameSource::FrameSource(const std::string& path) : path_(path) {
     std::error_code ec;
@@ -30,30 +22,33 @@ FrameSource::FrameSource(const std::string& path) : path_(path) {
         height_ = f.height;
         return;
     }
-    const std::string cmd = "ffprobe -v error -select_streams v:0 -show_entries stream=width,height -of csv=p=0 " +
-                            shellQuote(path) + " 2>&1";
-    FILE* p = popen(cmd.c_str(), "r");
-    if (!p) throw InputError("track: cannot run ffprobe for '" + path + "'");
-    char buf[512] = {0};
-    const size_t got = fread(buf, 1, sizeof buf - 1, p);
-    buf[got] = 0;
-    const int status = pclose(p);
-    if (status != 0 || std::sscanf(buf, "%d,%d", &width_, &height_) != 2 || width_ < 1 || height_ < 1)
+    std::string out;
+    ExitStatus status;
+    try {
+        // Its error messages come through the same pipe, for the exception below.
+        ProcessPipe p({"ffprobe", "-v", "error", "-select_streams", "v:0", "-show_entries", "stream=width,height", "-of",
+                       "csv=p=0", path},
+                      ProcessPipe::Mode::ReadStdout, /*mergeStderr=*/true);
+        out = p.readAll();
+        status = p.close();
+    } catch (const SubprocessError& e) {
+        throw InputError("track: cannot run ffprobe for '" + path + "': " + e.what());
+    }
+    if (!status.ok() || std::sscanf(out.c_str(), "%d,%d", &width_, &height_) != 2 || width_ < 1 || height_ < 1)
         throw InputError("track: ffprobe cannot read the size of video '" + path + "' (expected a video file): " +
-                         std::string(buf));
+                         (status.ok() ? std::string() : describeExit("ffprobe", status) + ": ") + out);
 }
 
 FrameSource::~FrameSource() {
-    if (pipe_) pclose(pipe_);
+    if (pipe_) pipe_->close();  // stopped early (an exception, or not read to the end): no complaint
 }
 
 void FrameSource::closePipe() {
     if (!pipe_) return;
-    const int status = pclose(pipe_);
-    pipe_ = nullptr;
-    if (status != 0)
-        throw InputError("track: ffmpeg failed decoding '" + path_ + "' (exit status " +
-                         std::to_string(WIFEXITED(status) ? WEXITSTATUS(status) : -1) + ")");
+    const ExitStatus status = pipe_->close();
+    pipe_.reset();
+    if (!status.ok())
+        throw InputError("track: ffmpeg failed decoding '" + path_ + "' (" + describeExit("ffmpeg", status) + ")");
 }
 
 bool FrameSource::next(GrayFrame& f) {
@@ -69,14 +64,19 @@ bool FrameSource::next(GrayFrame& f) {
     }
     if (!pipe_) {
         if (index_ > 0) return false;  // already at the end
-        const std::string cmd = "ffmpeg -v error -nostdin -i " + shellQuote(path_) + " -f rawvideo -pix_fmt gray -";
-        pipe_ = popen(cmd.c_str(), "r");
-        if (!pipe_) throw InputError("track: cannot run ffmpeg for '" + path_ + "'");
+        try {
+            pipe_ = std::make_unique<ProcessPipe>(
+                std::vector<std::string>{"ffmpeg", "-v", "error", "-nostdin", "-i", path_, "-f", "rawvideo", "-pix_fmt",
+                                         "gray", "-"},
+                ProcessPipe::Mode::ReadStdout);
+        } catch (const SubprocessError& e) {
+            throw InputError("track: cannot run ffmpeg for '" + path_ + "': " + e.what());
+        }
     }
     f.width = width_;
     f.height = height_;
     f.pixels.resize(size_t(width_) * height_);
-    const size_t got = fread(f.pixels.data(), 1, f.pixels.size(), pipe_);
+    const size_t got = pipe_->read(f.pixels.data(), f.pixels.size());
     if (got == 0) {
         closePipe();
         if (index_ == 0) throw InputError("track: video '" + path_ + "' has no frames");
@@ -90,8 +90,8 @@ bool FrameSource::next(GrayFrame& f) {
 
 void FrameSource::rewind() {
     if (pipe_) {
-        pclose(pipe_);  // stopped early: ffmpeg's SIGPIPE exit is expected
-        pipe_ = nullptr;
+        pipe_->close();  // stopped early: ffmpeg's SIGPIPE exit is expected
+        pipe_.reset();
     }
     index_ = 0;
 }

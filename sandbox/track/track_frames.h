@@ -3,10 +3,11 @@
 // `sandbox run` writes them) or a video file decoded by ffmpeg into 8-bit grey through a pipe
 // (`ffmpeg -i VIDEO -f rawvideo -pix_fmt gray -`), its size from ffprobe. The clip is read twice: once
 // for the background model, once for detection, so that it never has to fit in memory.
-#include <cstdio>
+#include <memory>
 #include <string>
 #include <vector>
 
+#include "sandbox/core/subprocess.h"
 #include "sandbox/track/gray_frame.h"
 
 namespace rasp {
@@ -35,12 +36,9 @@ private:
     void closePipe();
     std::string path_;
     std::vector<std::string> png_;
-    FILE* pipe_ = nullptr;
+    std::unique_ptr<ProcessPipe> pipe_;  ///< ffmpeg decoding the video, while one is being read
     int width_ = 0, height_ = 0;
     int index_ = 0;
 };
-
-/// `s` quoted for /bin/sh (single quotes, embedded ones escaped).
-std::string shellQuote(const std::string& s);
 
 }  // namespace rasp

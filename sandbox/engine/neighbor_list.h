@@ -7,11 +7,13 @@
 // (bench/neighbor_bench.cpp, 2026-12-18). It matters for scenes with fast particles: the cutter scene
 // rebuilds about every second step.
 //
-// Why not Bullet's broadphase for particle pairs: measured on this machine (../shared/reference/stack.md)
-// btDbvtBroadphase with a near callback costs ≈ 8.4 ms per step for 40 000 spheres, which alone exceeds
-// the whole step budget of the performance target (4.4e6 particle-steps/s → 9 ms per step for everything).
-// A skin list is rebuilt only when some particle moved more than skin/2, so a settled bed pays for the
-// search once every many steps. Bullet keeps the job it is good at: the triangle BVH of the tool meshes.
+// Why not Bullet's broadphase for particle pairs (bench/broadphase.sh, docs/bullet.md): fed the same
+// positions of a real run, one thread, the same pair set every step, btDbvtBroadphase (one proxy per
+// sphere, setAabb every step, the best leaf margin) cost 2.8 ms per step on the settled 40k bed and
+// 11.6 ms with the cutters, bt32BitAxisSweep3 5.0 and 14.0 ms; this list with its rebuild schedule
+// 0.17 and 4.6 ms. A skin list is rebuilt only when some particle moved more than skin/2, so a settled
+// bed pays for the search once every many steps. Bullet keeps the job it is good at: the triangle BVH
+// of the tool meshes.
 //
 // Determinism: row i lists partners j > i in ascending order, whatever the thread count or build time,
 // so force sums over a row are in a canonical order. The history of contacts that persist across a

@@ -111,6 +111,7 @@ add_executable(rasp_tests
   tests/test_scene_errors.cpp
   tests/test_sensitivity.cpp
   tests/test_statistics.cpp
+  tests/test_subprocess.cpp
   tests/test_sweep.cpp
   tests/test_tool_candidates.cpp
   tests/test_tool_motion.cpp
@@ -122,7 +123,7 @@ add_dependencies(rasp_tests sandbox)
 target_compile_definitions(rasp_tests PRIVATE RASP_SANDBOX_EXE="$<TARGET_FILE:sandbox>" RASP_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
 doctest_discover_tests(rasp_tests WORKING_DIRECTORY ${CMAKE_SOURCE_DIR} ADD_LABELS 1)
 
-add_executable(rasp_bench bench/neighbor_bench.cpp bench/render_bench.cpp)
+add_executable(rasp_bench bench/broadphase_bench.cpp bench/neighbor_bench.cpp bench/render_bench.cpp)
 target_link_libraries(rasp_bench PRIVATE rasp_run)
 
 # The plotting scripts (matplotlib) on synthetic metrics: every PNG is written and valid.

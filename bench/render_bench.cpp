@@ -13,6 +13,7 @@
 #include <chrono>
 #include <cstdio>
 #include <cstdlib>
+#include <filesystem>
 #include <random>
 #include <string>
 
@@ -86,7 +87,7 @@ int renderBench(int frames) {
     const RenderStats stats = renderer.lastStats();
     const Image img = renderer.render(cam, fc);
     const std::string png = "out/bench/render_bench.png";
-    std::system("mkdir -p out/bench");
+    std::filesystem::create_directories("out/bench");
     const auto tp = std::chrono::steady_clock::now();
     writePng(img, png);
     const double pngSeconds = seconds(tp);
@@ -104,11 +105,13 @@ int renderBench(int frames) {
 }  // namespace
 
 int neighborBench(int argc, char** argv);  // bench/neighbor_bench.cpp
+int broadphaseBench(int argc, char** argv);  // bench/broadphase_bench.cpp
 
 int main(int argc, char** argv) {
     const std::string what = argc > 1 ? argv[1] : "";
     if (what == "render") return renderBench(argc > 2 ? std::max(1, std::atoi(argv[2])) : 30);
     if (what == "neighbors") return neighborBench(argc, argv);
-    std::fprintf(stderr, "usage: rasp_bench render [FRAMES] | rasp_bench neighbors [BED.csv] [BUILDS]\n");
+    if (what == "broadphase") return broadphaseBench(argc, argv);
+    std::fprintf(stderr, "usage: rasp_bench render [FRAMES] | rasp_bench neighbors [BED.csv] [BUILDS] | rasp_bench broadphase ...\n");
     return 2;
 }

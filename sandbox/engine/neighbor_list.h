@@ -7,11 +7,12 @@
 // It matters for scenes with fast particles: the cutter scene
 // rebuilds about every second step.
 //
-// Why not Bullet's broadphase for particle pairs: measured on this machine type, btDbvtBroadphase with a
-// near callback alone costs more per step than the whole step budget of the performance target
-// (docs/physics.md, "The software stack"; docs/performance.md, "Design decisions").
-// A skin list is rebuilt only when some particle moved more than skin/2, so a settled bed pays for the
-// search once every many steps. Bullet keeps the job it is good at: the triangle BVH of the tool meshes.
+// Why not Bullet's broadphase for particle pairs: fed the same positions of a real run, on one thread,
+// with the same pair set every step, btDbvtBroadphase and bt32BitAxisSweep3 cost several times more
+// per step than this list with its rebuild schedule, on the settled bed and with the cutters
+// (bench/broadphase.sh; figures in docs/bullet.md). A skin list is rebuilt only when some particle
+// moved more than skin/2, so a settled bed pays for the search once every many steps. Bullet keeps the
+// job it is good at: the triangle BVH of the tool meshes.
 //
 // Determinism: row i lists partners j > i in ascending order, whatever the thread count or build time,
 // so force sums over a row are in a canonical order. The history of contacts that persist across a

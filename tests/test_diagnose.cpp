@@ -12,7 +12,9 @@
 #include "contact_models/restitution_law.h"
 #include "sandbox/core/atomic_file.h"
 #include "sandbox/diagnose/diagnose_command.h"
+#include "sandbox/diagnose/diagnosis_kind.h"
 #include "sandbox/diagnose/drop_simulator.h"
+#include "sandbox/diagnose/measurement.h"
 #include "sandbox/engine/fluid_drag.h"
 #include "sandbox/core/json.h"
 #include "sandbox/stats/model_selection.h"
@@ -109,6 +111,26 @@ TEST_CASE("verdict rule: none, a winner, Occam between nested candidates, ambigu
     CHECK(rasp::decideVerdict(base, bad, 3200, 2000).cause == "unexplained");
     // chi2 quantile: Wilson–Hilferty vs the tabulated χ²_0.999(100) = 149.45 (Abramowitz & Stegun 26.8)
     CHECK(rasp::chi2Quantile(100, 0.999) == doctest::Approx(149.45).epsilon(0.005));
+}
+
+TEST_CASE("diagnosis registry lists the three kinds with their data formats") {
+    // One registry (diagnosis_kinds.cpp) serves the measurement loader and the driver.
+    CHECK(rasp::diagnosisKindNames() == std::vector<std::string>{"drop_test", "incline", "flow_tracks"});
+    for (const char* name : {rasp::Measurement::Kind::DropTest, rasp::Measurement::Kind::Incline,
+                             rasp::Measurement::Kind::FlowTracks}) {
+        INFO(name);
+        const rasp::DiagnosisKind* k = rasp::findDiagnosisKind(name);
+        REQUIRE(k != nullptr);
+        CHECK(k->name == name);
+        CHECK(!k->seriesNoun.empty());
+        CHECK(!k->data.layouts.empty());
+        CHECK(k->open);
+        CHECK(!k->plots.empty());
+    }
+    CHECK(rasp::findDiagnosisKind("drop_test")->data.layouts[0] == std::vector<std::string>{"drop", "t", "x", "z"});
+    CHECK(rasp::findDiagnosisKind("incline")->data.angleNoise);
+    CHECK_FALSE(rasp::findDiagnosisKind("flow_tracks")->data.angleNoise);
+    CHECK(rasp::findDiagnosisKind("drop_tset") == nullptr);
 }
 
 namespace {

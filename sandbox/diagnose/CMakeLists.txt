@@ -2,6 +2,8 @@
 # Layer rules: docs/architecture.md. Sources listed by hand, no globs.
 add_library(rasp_diagnose STATIC
   diagnose_command.cpp
+  diagnosis_driver.cpp
+  diagnosis_kinds.cpp
   diagnosis_report.cpp
   drop_diagnosis.cpp
   drop_simulator.cpp
@@ -11,12 +13,13 @@ add_library(rasp_diagnose STATIC
   incline_simulator.cpp
   measurement.cpp
   diagnose_command.h
+  diagnosis_driver.h
+  diagnosis_kind.h
   diagnosis_report.h
   drop_diagnosis.h
   drop_simulator.h
   flight_simulator.h
   flow_diagnosis.h
-  incline_diagnosis.h
   incline_simulator.h
   measurement.h
 )

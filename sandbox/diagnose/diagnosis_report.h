@@ -1,11 +1,13 @@
 #pragma once
 // The parts of diagnosis.json that every kind of `sandbox diagnose` writes the same way (docs/diagnose.md,
 // "Outputs"): the header (kind, files, verdict, noise), the baseline block, the held-out gain and the
-// split. Each kind adds its own members (candidates, particle, plot data) around them.
+// split; each kind adds its own members (particle, simulator, plot data) around them. And diagnosis.md,
+// written from diagnosis.json with the kind's extras.
 #include <string>
 #include <vector>
 
 #include "sandbox/core/json.h"
+#include "sandbox/diagnose/diagnosis_kind.h"
 #include "sandbox/diagnose/measurement.h"
 #include "sandbox/stats/model_selection.h"
 
@@ -26,5 +28,8 @@ Json gainJson(const Gain& gain, const std::string& model, int resamples, const s
 
 /// Ids of the training and held-out series and the rule that split them.
 Json splitJson(const std::vector<std::string>& train, const std::vector<std::string>& heldout, const std::string& rule);
+
+/// diagnosis.md: the verdict, the noise, the evidence table, the gain and the kind's plots.
+std::string diagnosisMarkdown(const Json& diagnosis, const DiagnosisKind& kind);
 
 }  // namespace rasp

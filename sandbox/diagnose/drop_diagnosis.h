@@ -1,22 +1,11 @@
 #pragma once
-// `sandbox diagnose` for kind drop_test: tracked drops (drop,t,x,z) against the baseline scene's single
-// particle, with the candidate causes none, restitution_offset, velocity_dependent_restitution,
-// air_drag and the verdict rule of model_selection.h. Method and equations: docs/diagnose.md.
-#include <cstdint>
-
-#include "sandbox/core/json.h"
+// `sandbox diagnose` kind drop_test (drop_diagnosis.cpp, registered in diagnosis_kinds.cpp): tracked
+// drops (drop,t,x,z) against the baseline scene's single particle, with the candidate causes
+// restitution_offset, velocity_dependent_restitution and air_drag, judged by the shared method of
+// diagnosis_driver.h. Method and equations: docs/diagnose.md.
 #include "sandbox/diagnose/measurement.h"
 
 namespace rasp {
-
-struct DiagnoseSettings {
-    int resamples = 2000;        ///< bootstrap resamples of the held-out gain
-    std::uint64_t seed = 1;      ///< bootstrap seed
-    bool quiet = false;
-};
-
-/// The diagnosis (the content of diagnosis.json) plus a "plot_data" member for the plot script.
-Json diagnoseDropTest(const Measurement& m, const DiagnoseSettings& s);
 
 /// Tracker noise σ [m] estimated from the data alone: second differences of equally spaced samples,
 /// z_{k+1} − 2 z_k + z_{k−1} = a h² + noise with variance 6σ², with a robust spread (1.4826 · median

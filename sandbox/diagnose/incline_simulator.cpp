@@ -112,7 +112,7 @@ InclineSimulator::InclineSimulator(const Scene& baseline) : scene_(baseline) {
     step_ = scene_.time.dt * kStepFactor;
 }
 
-InclineRun InclineSimulator::run(double massKg, double afterOnset) const {
+Scene InclineSimulator::trialScene(double massKg) const {
     Scene sc = scene_;
     PairDef& p = sc.pairs[pairIndex_];
     if (model_.friction) {
@@ -127,9 +127,13 @@ InclineRun InclineSimulator::run(double massKg, double afterOnset) const {
     if (model_.cohesionEnergyDensity) p.cohesionEnergyDensity = *model_.cohesionEnergyDensity;
     if (model_.rollingFriction) p.rollingFriction = *model_.rollingFriction;
     if (massKg > 0) sc.clumps[size_t(clump_)].mass = massKg;
-    RotationDef tilt = sc.tools[size_t(tool_)].rotation;
     sc.tools[size_t(tool_)].rotation.enabled = false;  // the plate stays; gravity turns (header)
+    return sc;
+}
 
+InclineRun InclineSimulator::run(double massKg, double afterOnset) const {
+    const RotationDef tilt = scene_.tools[size_t(tool_)].rotation;
+    const Scene sc = trialScene(massKg);
     Simulation sim(sc);
     World& w = sim.world();
     // Step: ≤ 1/16 of the period of the stiffest resting-contact mode (header), which cohesion stiffens.

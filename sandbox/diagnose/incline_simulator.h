@@ -76,6 +76,10 @@ public:
     static constexpr double curveStep = 1e-3;     ///< slide-curve sample interval [s]
 
 private:
+    /// The scene of one trial: the model's pair keys, the body mass (≤ 0: the scene's), the plate's
+    /// rotation disabled.
+    Scene trialScene(double massKg) const;
+
     Scene scene_;
     InclineModel model_;
     PairDef pair_;

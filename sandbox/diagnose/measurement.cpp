@@ -10,19 +10,11 @@
 
 #include "sandbox/core/errors.h"
 #include "sandbox/core/yaml_reader.h"
+#include "sandbox/diagnose/diagnosis_kind.h"
 
 namespace rasp {
 
 namespace fs = std::filesystem;
-
-const char* measurementKindName(Measurement::Kind k) {
-    switch (k) {
-        case Measurement::Kind::DropTest: return "drop_test";
-        case Measurement::Kind::Incline: return "incline";
-        case Measurement::Kind::FlowTracks: return "flow_tracks";
-    }
-    return "?";
-}
 
 namespace {
 
@@ -48,26 +40,11 @@ std::string join(const std::vector<std::string>& v) {
     return s;
 }
 
-/// The column layouts each kind accepts (in this order of preference).
-std::vector<std::vector<std::string>> layouts(Measurement::Kind k) {
-    switch (k) {
-        case Measurement::Kind::DropTest: return {{"drop", "t", "x", "z"}, {"drop", "t", "z"}};
-        case Measurement::Kind::Incline:
-            return {{"trial", "angle_deg"}, {"trial", "angle_deg", "sled_mass_kg"}, {"trial", "t", "s"}};
-        case Measurement::Kind::FlowTracks: return {{"track", "t", "x", "y", "z"}, {"track", "t", "x", "z"}};
-    }
-    return {};
-}
-
-/// Largest plausible |position| [m] and time [s] per kind: data in mm or ms exceed these by ~1000×.
-struct UnitLimits { double position, time; };
-UnitLimits unitLimits(Measurement::Kind k) {
-    switch (k) {
-        case Measurement::Kind::DropTest: return {5.0, 10.0};     // a bench-top drop: < 5 m, < 10 s
-        case Measurement::Kind::Incline: return {1.0, 600.0};     // sliding on a lab plate: < 1 m
-        case Measurement::Kind::FlowTracks: return {20.0, 60.0};  // cuttings in flight
-    }
-    return {1e300, 1e300};
+/// The CSV format of a registered kind (a kind set by hand to an unknown name is a caller's error).
+const DataFormat& formatOf(const std::string& kind) {
+    const DiagnosisKind* k = findDiagnosisKind(kind);
+    if (!k) throw InputError("unknown measurement kind '" + kind + "'");
+    return k->data;
 }
 
 }  // namespace
@@ -81,7 +58,8 @@ void parseMeasurementCsv(const std::string& text, const std::string& file, Measu
         ++lineNo;
         if (!trim(line).empty() && trim(line)[0] != '#') { header = splitComma(line); break; }
     }
-    const auto allowed = layouts(m.kind);
+    const DataFormat& format = formatOf(m.kind);
+    const auto& allowed = format.layouts;
     std::string expected;
     for (const auto& l : allowed) expected += (expected.empty() ? "" : " or ") + join(l);
     if (header.empty()) throw InputError(file + ": empty file; expected a header line " + expected);
@@ -90,12 +68,11 @@ void parseMeasurementCsv(const std::string& text, const std::string& file, Measu
         if (l == header) cols = l;
     if (cols.empty())
         throw InputError(file + ":" + std::to_string(lineNo) + ": expected the header " + expected + " for kind " +
-                         measurementKindName(m.kind) + ", found '" + join(header) + "'");
+                         m.kind + ", found '" + join(header) + "'");
     const bool angles = cols.size() > 1 && cols[1] == "angle_deg";
     const bool masses = cols.back() == "sled_mass_kg";
     m.hasX = std::find(cols.begin(), cols.end(), "x") != cols.end();
     m.hasY = std::find(cols.begin(), cols.end(), "y") != cols.end();
-    const UnitLimits lim = unitLimits(m.kind);
     std::map<std::string, size_t> seriesIndex;
     int row = 0;
     while (std::getline(in, line)) {
@@ -133,13 +110,13 @@ void parseMeasurementCsv(const std::string& text, const std::string& file, Measu
             continue;
         }
         const double t = v[1];
-        if (t < 0 || t > lim.time)
-            throw InputError(where + ", column t: expected a time in [0, " + std::to_string(int(lim.time)) +
-                             "] s, found " + f[1] + (t > lim.time ? " (milliseconds? the file must be in SI units, s)" : ""));
+        if (t < 0 || t > format.maxTime)
+            throw InputError(where + ", column t: expected a time in [0, " + std::to_string(int(format.maxTime)) +
+                             "] s, found " + f[1] + (t > format.maxTime ? " (milliseconds? the file must be in SI units, s)" : ""));
         for (size_t c = 2; c < cols.size(); ++c)
-            if (std::abs(v[c]) > lim.position)
+            if (std::abs(v[c]) > format.maxPosition)
                 throw InputError(where + ", column " + cols[c] + ": |" + cols[c] + "| = " + f[c] + " m exceeds " +
-                                 std::to_string(int(lim.position)) + " m for a " + measurementKindName(m.kind) +
+                                 std::to_string(int(format.maxPosition)) + " m for a " + m.kind +
                                  " (millimetres? the file must be in SI units, m)");
         auto [it, fresh] = seriesIndex.emplace(f[0], m.series.size());
         if (fresh) {
@@ -171,10 +148,8 @@ Measurement loadMeasurement(const std::string& path) {
     root.expectMap({"kind", "scene", "data", "noise_m", "noise_deg"});
     Measurement m;
     m.file = path;
-    const std::string kind = root.requireEnum("kind", "kind of measurement", {"drop_test", "incline", "flow_tracks"});
-    m.kind = kind == "drop_test" ? Measurement::Kind::DropTest
-             : kind == "incline" ? Measurement::Kind::Incline
-                                 : Measurement::Kind::FlowTracks;
+    const std::string kind = root.requireEnum("kind", "kind of measurement", diagnosisKindNames());
+    m.kind = kind;
     const fs::path dir = fs::path(path).parent_path();
     // The scene: relative to the measurement file, else to the working directory (repository examples
     // name scenes/…); if neither exists, the error lists both.
@@ -191,8 +166,13 @@ Measurement loadMeasurement(const std::string& path) {
         root.at("noise_m", "").fail("expected a tracker uncertainty in metres (< 0.01 m), found " +
                                     root.at("noise_m", "").describe() + " (millimetres?)");
     m.noiseDeg = root.optionalDouble("noise_deg", Range::positive());
-    if (m.noiseDeg && m.kind != Measurement::Kind::Incline)
-        root.at("noise_deg", "").fail("noise_deg (angle uncertainty) applies to kind incline only, found kind " + kind);
+    if (m.noiseDeg && !formatOf(kind).angleNoise) {
+        std::string angleKinds;
+        for (const std::string& k : diagnosisKindNames())
+            if (formatOf(k).angleNoise) angleKinds += (angleKinds.empty() ? "" : " or ") + k;
+        root.at("noise_deg", "").fail("noise_deg (angle uncertainty) applies to kind " + angleKinds + " only, found kind " +
+                                      kind);
+    }
     if (m.noiseDeg && *m.noiseDeg > 5)
         root.at("noise_deg", "").fail("expected an angle uncertainty in degrees (<= 5), found " +
                                       root.at("noise_deg", "").describe());

@@ -2,7 +2,7 @@
 // Measured data for `sandbox diagnose` (docs/diagnose.md): a measurement file (YAML) names the kind of
 // experiment, the baseline scene and a CSV of the data.
 //
-//   kind: drop_test            # drop_test | incline | flow_tracks
+//   kind: drop_test            # a registered kind: drop_test | incline | flow_tracks
 //   scene: scenes/drop_test.yaml
 //   data: drops.csv            # relative to this file
 //   noise_m: 2.0e-5            # optional: tracker position uncertainty, 1 sigma [m]
@@ -30,7 +30,14 @@ struct MeasuredSeries {
 };
 
 struct Measurement {
-    enum class Kind { DropTest, Incline, FlowTracks } kind = Kind::DropTest;
+    /// The shipped kinds' names, for code that builds a Measurement by hand. A kind is known by its
+    /// name in the registry (diagnosis_kinds.cpp), which also says which CSV it reads.
+    struct Kind {
+        static constexpr const char* DropTest = "drop_test";
+        static constexpr const char* Incline = "incline";
+        static constexpr const char* FlowTracks = "flow_tracks";
+    };
+    std::string kind = Kind::DropTest;  ///< a registered kind's name
     std::string file;          ///< measurement YAML path
     std::string scenePath;     ///< resolved baseline scene path
     std::string dataPath;      ///< resolved CSV path
@@ -44,12 +51,10 @@ struct Measurement {
     std::vector<double> angleMass;
 };
 
-const char* measurementKindName(Measurement::Kind k);
-
 /// Reads and validates a measurement file and its CSV. Throws InputError.
 Measurement loadMeasurement(const std::string& path);
 
-/// Parses CSV text of the given kind (fileName is used in messages). Throws InputError.
+/// Parses CSV text of the kind m.kind, in one of its layouts (fileName is used in messages). Throws InputError.
 void parseMeasurementCsv(const std::string& text, const std::string& fileName, Measurement& m);
 
 }  // namespace rasp

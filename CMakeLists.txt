@@ -23,6 +23,8 @@ pkg_check_modules(PNG REQUIRED IMPORTED_TARGET libpng)
 find_package(Eigen3 REQUIRED NO_MODULE)
 find_package(yaml-cpp REQUIRED)
 find_package(nlohmann_json 3 REQUIRED)
+# Boost.Math's χ² quantile (sandbox/stats/model_selection.cpp); header-only.
+find_package(Boost 1.74 REQUIRED)
 find_package(assimp REQUIRED)
 find_package(OpenMP REQUIRED)
 find_package(doctest REQUIRED)

@@ -11,6 +11,7 @@
 #include "contact_models/restitution_calibration.h"
 #include "contact_models/restitution_law.h"
 #include "sandbox/core/atomic_file.h"
+#include "sandbox/core/errors.h"
 #include "sandbox/diagnose/diagnose_command.h"
 #include "sandbox/diagnose/diagnosis_kind.h"
 #include "sandbox/diagnose/drop_simulator.h"
@@ -109,8 +110,70 @@ TEST_CASE("verdict rule: none, a winner, Occam between nested candidates, ambigu
     // best candidate inconsistent on held-out data
     const std::vector<rasp::CandidateScore> bad = {{"a", 1, 990, 1000, 1190, 999}};
     CHECK(rasp::decideVerdict(base, bad, 3200, 2000).cause == "unexplained");
-    // chi2 quantile: Wilson–Hilferty vs the tabulated χ²_0.999(100) = 149.45 (Abramowitz & Stegun 26.8)
+    // chi2 quantile vs the tabulated χ²_0.999(100) = 149.45 (Abramowitz & Stegun 26.8)
     CHECK(rasp::chi2Quantile(100, 0.999) == doctest::Approx(149.45).epsilon(0.005));
+}
+
+TEST_CASE("chi2 quantile is exact for any p in (0, 1)") {
+    // Reference values from SciPy 1.10.1, scipy.stats.chi2.ppf(p, dof) (Debian python3-scipy), an
+    // independent implementation (Cephes' inverse incomplete gamma); both are accurate to double precision,
+    // so the tolerance is 1e-10 relative.
+    const struct { double p, dof, x; } ref[] = {
+        {0.999, 10, 29.58829844507442},   {0.999, 100, 149.44925277903886}, {0.95, 1, 3.841458820694124},
+        {0.99, 3, 11.344866730144373},    {0.001, 5, 0.2102126026292192},   {0.5, 7, 6.345811195521515},
+        {0.999, 5322, 5646.526412475038}, {1e-6, 4, 0.0028297613229586872},
+    };
+    for (const auto& r : ref) {
+        INFO("p = " << r.p << ", dof = " << r.dof);
+        CHECK(rasp::chi2Quantile(r.dof, r.p) == doctest::Approx(r.x).epsilon(1e-10));
+    }
+    // Published tables (Abramowitz & Stegun 1964, Table 26.8): χ²_0.999(10) = 29.588, χ²_0.95(1) = 3.841, to
+    // the table's last digit (tolerance 6e-4 absolute).
+    CHECK(std::abs(rasp::chi2Quantile(10, 0.999) - 29.588) < 6e-4);
+    CHECK(std::abs(rasp::chi2Quantile(1, 0.95) - 3.841) < 6e-4);
+    // Two degrees of freedom in closed form: F(x) = 1 − e^{−x/2}, so x_p = −2 ln(1 − p) (1e-12 relative).
+    for (double p : {0.01, 0.5, 0.9, 0.999999})
+        CHECK(rasp::chi2Quantile(2, p) == doctest::Approx(-2 * std::log1p(-p)).epsilon(1e-12));
+    for (double p : {0.0, 1.0, 1.5, std::nan("")}) CHECK_THROWS_AS(rasp::chi2Quantile(10, p), rasp::InputError);
+}
+
+TEST_CASE("curvature sigmas: the full inverse Hessian for three correlated parameters") {
+    // χ² = 7 + ½ δᵀ H δ, δ = u − u*, with correlated parameters. By hand: det H = 4·11 − 2·4 + 1·(−1) = 35,
+    // and the cofactors on the diagonal are 5·3 − 2·2 = 11, 4·3 − 1·1 = 11, 4·5 − 2·2 = 16, so
+    // (H⁻¹)_ii = 11/35, 11/35, 16/35 and σ_i = sqrt(2 (H⁻¹)_ii) (Δχ² = 1). The diagonal alone would give
+    // sqrt(2/H_ii) = 0.707, 0.632, 0.816 instead of 0.793, 0.793, 0.956.
+    const double H[3][3] = {{4, 2, 1}, {2, 5, 2}, {1, 2, 3}};
+    const std::vector<double> uStar = {0.3, -1.2, 2.5};
+    auto chi2 = [&](const std::vector<double>& u) {
+        double q = 0;
+        for (int i = 0; i < 3; ++i)
+            for (int j = 0; j < 3; ++j) q += (u[i] - uStar[i]) * H[i][j] * (u[j] - uStar[j]);
+        return 7 + 0.5 * q;
+    };
+    rasp::Minimum m;
+    m.u = uStar;
+    m.f = chi2(uStar);
+    const std::vector<double> expected = {std::sqrt(22.0 / 35), std::sqrt(22.0 / 35), std::sqrt(32.0 / 35)};
+    // Central differences of a quadratic are exact up to round-off (≈ 1e-14 here): tolerance 1e-9 relative.
+    const rasp::CurvatureSigmas s = rasp::curvatureSigmas(chi2, m, {0.1, 0.05, 0.2}, 0.8);
+    REQUIRE(s.positiveDefinite);
+    CHECK(s.problem.empty());
+    for (int i = 0; i < 3; ++i) CHECK(s.sigma[size_t(i)] == doctest::Approx(expected[size_t(i)]).epsilon(1e-9));
+    // Birge ratio: χ²/dof = 4 doubles every σ.
+    const rasp::CurvatureSigmas s4 = rasp::curvatureSigmas(chi2, m, {0.1, 0.05, 0.2}, 4.0);
+    for (int i = 0; i < 3; ++i) CHECK(s4.sigma[size_t(i)] == doctest::Approx(2 * expected[size_t(i)]).epsilon(1e-9));
+    // One parameter: σ = sqrt(2 / H) exactly as before (H = 8: σ = 0.5).
+    rasp::Minimum m1;
+    m1.u = {1.0};
+    m1.f = 3.0;
+    const auto one = rasp::curvatureSigmas([](const std::vector<double>& u) { return 3.0 + 4.0 * (u[0] - 1) * (u[0] - 1); },
+                                           m1, {0.01}, 1.0);
+    CHECK(one.sigma[0] == doctest::Approx(0.5).epsilon(1e-9));
+    // A saddle (eigenvalues 3, −1, 1) has no σ, and says so.
+    const rasp::CurvatureSigmas bad = rasp::sigmasFromHessian({{1, 2, 0}, {2, 1, 0}, {0, 0, 1}}, 1.0);
+    CHECK_FALSE(bad.positiveDefinite);
+    for (double x : bad.sigma) CHECK(std::isnan(x));
+    CHECK(bad.problem.find("not positive definite") != std::string::npos);
 }
 
 TEST_CASE("diagnosis registry lists the three kinds with their data formats") {

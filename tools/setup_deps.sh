@@ -4,6 +4,7 @@ set -euo pipefail
 PKGS=(build-essential cmake pkg-config git libbullet-dev libeigen3-dev libassimp-dev libosmesa6-dev
       libyaml-cpp-dev nlohmann-json3-dev doctest-dev ffmpeg libpng-dev python3 python3-matplotlib
       libopenmpi-dev openmpi-bin)
+PKGS+=(libboost-math-dev)
 missing=()
 for p in "${PKGS[@]}"; do
   dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed" || missing+=("$p")

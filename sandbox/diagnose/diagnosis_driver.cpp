@@ -108,7 +108,11 @@ FittedCandidate fitCandidate(DiagnosisProblem& p, int c, const Candidate& cand, 
     for (const SearchAxis& a : cand.axes) steps.push_back(a.curvatureStep);
     F.sigmaU = curvatureSigmas(cand.curvatureInsideBox ? Chi2Function(inBox) : chi2, F.best, steps,
                                F.best.f / std::max(F.dofTrain, 1.0));
-    F.parameters = p.parameters(c, F.best.u, F.sigmaU);
+    F.parameters = p.parameters(c, F.best.u, F.sigmaU.sigma);
+    // At a bound the quadratic model of χ² is cut off (flat or one-sided): that is why σ may not exist.
+    for (size_t j = 0; j < cand.axes.size(); ++j)
+        F.atBound |= F.best.u[j] - steps[j] < cand.axes[j].lo || F.best.u[j] + steps[j] > cand.axes[j].hi;
+    for (const ReportedValue& v : F.parameters) F.atBound |= v.atBound;
     F.heldout = p.fit({c, F.best.u}, s.heldout);
     F.score.cause = cand.cause;
     F.score.parameters = int(cand.axes.size());
@@ -120,15 +124,32 @@ FittedCandidate fitCandidate(DiagnosisProblem& p, int c, const Candidate& cand, 
     return F;
 }
 
+/// A 1σ that the curvature gives, else at a bound (the usual reason it gives none) or undefined (a
+/// Hessian that is not positive definite in the interior: a direction the data do not determine).
+Json sigmaJson(double sigma, bool atBound) {
+    if (std::isfinite(sigma)) return sigma;
+    return atBound ? Json("at_bound") : Json(nullptr);
+}
+
 std::string parameterText(const FittedCandidate& F) {
     std::string s;
     for (const ReportedValue& v : F.parameters) {
         if (!v.fitted) continue;
         char b[160];
-        std::snprintf(b, sizeof b, "%s%s = %.6g ± %.2g", s.empty() ? "" : ", ", v.name.c_str(), v.value, v.sigma);
+        if (std::isfinite(v.sigma))
+            std::snprintf(b, sizeof b, "%s%s = %.6g ± %.2g", s.empty() ? "" : ", ", v.name.c_str(), v.value, v.sigma);
+        else
+            std::snprintf(b, sizeof b, "%s%s = %.6g (%s)", s.empty() ? "" : ", ", v.name.c_str(), v.value,
+                          F.atBound ? "at bound" : "no sigma");
         s += b;
     }
     return s;
+}
+
+/// Why a candidate has no σ, for diagnosis.json and the progress lines; empty if it has.
+std::string uncertaintyNote(const FittedCandidate& F) {
+    if (F.sigmaU.positiveDefinite) return "";
+    return F.sigmaU.problem + (F.atBound ? "; the fit is at a bound of its search box or of a parameter's range" : "");
 }
 
 void printProgress(const DiagnosisResults& r, const CandidateScore& base) {
@@ -137,6 +158,8 @@ void printProgress(const DiagnosisResults& r, const CandidateScore& base) {
         std::fprintf(stderr, "  %-32s %s  chi2/dof %.3f  dBIC %.1f  held-out chi2/dof %.3f  (%d evaluations)\n",
                      r.candidates[c].cause.c_str(), parameterText(F).c_str(), F.best.f / std::max(F.dofTrain, 1.0),
                      base.bic() - F.score.bic(), F.score.chi2Test / F.score.dofTest, F.best.evaluations);
+        if (const std::string note = uncertaintyNote(F); !note.empty())
+            std::fprintf(stderr, "  %-32s %s\n", "", note.c_str());
     }
 }
 
@@ -146,10 +169,11 @@ Json candidateJson(const Candidate& c, const FittedCandidate& F, const Candidate
     Json p = Json::object(), ps = Json::object();
     for (const ReportedValue& v : F.parameters) {
         p[v.name] = v.value;
-        if (v.fitted) ps[v.name] = v.sigma;
+        if (v.fitted) ps[v.name] = sigmaJson(v.sigma, F.atBound);
     }
     j["parameters"] = p;
     j["uncertainty_1sigma"] = ps;
+    if (const std::string note = uncertaintyNote(F); !note.empty()) j["uncertainty_note"] = note;
     double sse = 0, n = 0;
     for (const auto& f : F.heldout) {
         sse += f->sse;

@@ -57,6 +57,7 @@ struct ReportedValue {
     double value = 0;            ///< in the unit of its scene key
     bool fitted = true;          ///< has a 1σ entry (false: a fixed input shown for reference)
     double sigma = 0;            ///< 1σ [unit of value]; NaN where the curvature gives none
+    bool atBound = false;        ///< the value sits at a bound of its range (e_0 capped at 1), where σ may not exist
 };
 
 /// Fit of one model to one series (a drop, a track, a trial) with that series' nuisance parameters
@@ -85,7 +86,8 @@ struct Split {
 /// A candidate after fitting on the training series and scoring on the held-out ones.
 struct FittedCandidate {
     Minimum best;                          ///< u at the training χ² minimum
-    std::vector<double> sigmaU;            ///< 1σ of each u (NaN where the curvature gives none)
+    CurvatureSigmas sigmaU;                ///< 1σ of each u, or why there is none
+    bool atBound = false;                  ///< a value at its bound, or the curvature's stencil crosses the box
     std::vector<ReportedValue> parameters;
     SeriesFits heldout;                    ///< the held-out series at u
     CandidateScore score;

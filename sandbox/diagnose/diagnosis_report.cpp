@@ -52,13 +52,17 @@ std::string diagnosisMarkdown(const Json& d, const DiagnosisKind& kind) {
         for (const auto& [k, v] : c["parameters"].items()) {
             if (!ps.empty()) ps += ", ";
             ps += k + " = " + fmt(v.get<double>());
-            if (const Json* s = findMember(c["uncertainty_1sigma"], k)) ps += " ± " + fmt(s->get<double>(), "%.2g");
+            if (const Json* s = findMember(c["uncertainty_1sigma"], k))
+                ps += s->is_number() ? " ± " + fmt(s->get<double>(), "%.2g") : s->is_string() ? " (at bound)" : " (no σ)";
         }
         o << "| " << c["cause"].get<std::string>() << " | " << ps << " | " << fmt(c["train_chi2_per_dof"].get<double>(), "%.3f")
           << " | " << fmt(c["delta_bic_vs_baseline"].get<double>(), "%.1f") << " | "
           << fmt(c["heldout_rmse"].get<double>() * scale, "%.3g") << " | " << fmt(c["heldout_chi2_per_dof"].get<double>(), "%.3f")
           << " |\n";
     }
+    for (const Json& c : d["candidates"])
+        if (const Json* note = findMember(c, "uncertainty_note"))
+            o << "\n`" << c["cause"].get<std::string>() << "`: " << note->get<std::string>() << ".\n";
     o << "\nHeld-out gain of `" << g["model"].get<std::string>() << "`: rmse " << fmt(g["heldout_rmse_baseline"].get<double>() * scale, "%.3g")
       << " " << unit << " → " << fmt(g["heldout_rmse_extended"].get<double>() * scale, "%.3g") << " " << unit << ", reduction "
       << fmt(100 * g["reduction"].get<double>(), "%.1f") << " % (95 % CI " << fmt(100 * g["ci95"][0].get<double>(), "%.1f")

@@ -41,6 +41,9 @@ struct DropFit : SeriesFit {
 struct DropCandidate {
     Candidate info;
     std::vector<std::string> names;                                         ///< of values(u)
+    /// Upper end of each value's range: a value there is at its bound (Thornton's e_0 = u_0 / e_Th is
+    /// capped at 1, where χ² is flat along u_0 and the curvature gives no σ).
+    std::vector<double> upper;
     std::function<DropModel(const std::vector<double>&)> model;
     std::function<std::vector<double>(const std::vector<double>&)> values;  ///< u → reported values
     /// Further reported values from values(u) and σ(u) (none by default).
@@ -191,6 +194,7 @@ std::vector<Candidate> DropProblem::candidates(const Split& split) {
     defs_.clear();
     defs_.push_back({{"restitution_offset", {"interactions[].restitution"}, {axis(0.05, 1.0, 0.003)}},
                      {"restitution"},
+                     {1.0},
                      [](const std::vector<double>& u) { DropModel d; d.restitution = u[0]; return d; },
                      [](const std::vector<double>& u) { return std::vector<double>{u[0]}; },
                      nullptr});
@@ -209,6 +213,7 @@ std::vector<Candidate> DropProblem::candidates(const Split& split) {
                       {"interactions[].restitution", "interactions[].restitution_model: {law: thornton, yield_velocity}"},
                       {axis(0.05, 1.0, 0.003), axis(std::log(1e-4), std::log(3.0), 0.03)}},
                      {"restitution", "yield_velocity"},
+                     {1.0, 3.0},
                      [thorntonE0](const std::vector<double>& u) {
                          DropModel d;
                          d.restitution = thorntonE0(u);
@@ -220,13 +225,15 @@ std::vector<Candidate> DropProblem::candidates(const Split& split) {
                          // The combination the data fix best (see the search coordinates above): e at
                          // v_ref (u_0 itself when e_0 is below its cap of 1; the realised value in any case).
                          const double eRef = val[0] * thorntonRestitution(vRef, val[1]);
+                         const bool capped = val[0] >= 1.0;
                          return std::vector<ReportedValue>{
-                             {"restitution_at_reference_speed", eRef, true, val[0] < 1.0 ? sigU[0] : std::nan("")},
+                             {"restitution_at_reference_speed", eRef, true, capped ? std::nan("") : sigU[0], capped},
                              {"reference_speed", vRef, false, 0.0}};
                      }});
     defs_.push_back({{"air_drag", {"fluid: {density, viscosity, drag_coefficient_scale}"},
                       {axis(std::log(0.02), std::log(50.0), 0.02)}},
                      {"drag_coefficient_scale"},
+                     {50.0},
                      [air](const std::vector<double>& u) {
                          DropModel d;
                          FluidDef f = air;
@@ -259,7 +266,8 @@ std::vector<ReportedValue> DropProblem::parameters(int c, const std::vector<doub
         for (size_t i = 0; i < val.size(); ++i) sig[i] += std::pow((vj[i] - val[i]) / 1e-6 * sigmaU[j], 2);
     }
     std::vector<ReportedValue> out;
-    for (size_t i = 0; i < val.size(); ++i) out.push_back({d.names[i], val[i], true, std::sqrt(sig[i])});
+    for (size_t i = 0; i < val.size(); ++i)
+        out.push_back({d.names[i], val[i], true, std::sqrt(sig[i]), val[i] >= d.upper[i]});
     if (d.extras)
         for (ReportedValue& v : d.extras(val, sigmaU)) out.push_back(std::move(v));
     return out;

@@ -8,4 +8,5 @@ add_library(rasp_stats STATIC
   sensitivity.h
   statistics.h
 )
-target_link_libraries(rasp_stats PUBLIC rasp_core)
+# Boost.Math (header-only, Debian libboost-math-dev): the exact χ² quantile of model_selection.cpp.
+target_link_libraries(rasp_stats PUBLIC rasp_core Boost::headers)

@@ -1,7 +1,10 @@
 #include "sandbox/stats/model_selection.h"
 
+#include <Eigen/Dense>
 #include <algorithm>
+#include <boost/math/distributions/chi_squared.hpp>
 #include <cmath>
+#include <cstdio>
 #include <limits>
 #include <numeric>
 
@@ -11,14 +14,10 @@
 namespace rasp {
 
 double chi2Quantile(double dof, double p) {
-    double z = 0;
-    if (p == 0.95) z = 1.6449;
-    else if (p == 0.99) z = 2.3263;
-    else if (p == 0.999) z = 3.0902;
-    else throw InputError("chi2Quantile: p must be 0.95, 0.99 or 0.999");
-    const double a = 2.0 / (9.0 * std::max(dof, 1.0));
-    const double c = 1.0 - a + z * std::sqrt(a);
-    return std::max(dof, 1.0) * c * c * c;
+    if (!(p > 0 && p < 1)) throw InputError("chi2Quantile: p must lie in (0, 1), found " + std::to_string(p));
+    // Boost inverts P(ν/2, x/2) = p by Halley iteration to full double precision (Boost.Math,
+    // "Chi Squared Distribution"); the default policy throws on a domain error instead of returning NaN.
+    return boost::math::quantile(boost::math::chi_squared_distribution<double>(std::max(dof, 1.0)), p);
 }
 
 Minimum minimize1D(const std::function<double(double)>& f, double lo, double hi, int grid, double tol) {
@@ -130,10 +129,11 @@ Minimum minimizeBox(const std::function<double(const std::vector<double>&)>& f, 
     return m;
 }
 
-std::vector<double> curvatureSigmas(const std::function<double(const std::vector<double>&)>& f, const Minimum& m,
-                                    const std::vector<double>& h, double chi2PerDof) {
+CurvatureSigmas curvatureSigmas(const std::function<double(const std::vector<double>&)>& f, const Minimum& m,
+                                const std::vector<double>& h, double chi2PerDof) {
     const size_t nd = m.u.size();
-    // Hessian by central differences around the minimum; σ² = 2 (H⁻¹)_ii for χ² (Δχ² = 1).
+    // Central differences: H_ii = (f(u + h_i) − 2 f(u) + f(u − h_i)) / h_i², and the mixed
+    // H_ij = (f(++) − f(+−) − f(−+) + f(−−)) / (4 h_i h_j); exact for a quadratic up to round-off.
     std::vector<std::vector<double>> H(nd, std::vector<double>(nd, 0.0));
     auto at = [&](size_t i, double di, size_t j, double dj) {
         std::vector<double> u = m.u;
@@ -148,21 +148,44 @@ std::vector<double> curvatureSigmas(const std::function<double(const std::vector
                                  at(i, -h[i], j, -h[j])) / (4 * h[i] * h[j]);
         }
     }
-    const double inflate = std::sqrt(std::max(1.0, chi2PerDof));
-    std::vector<double> sig(nd, std::numeric_limits<double>::quiet_NaN());
-    if (nd == 1) {
-        if (H[0][0] > 0) sig[0] = std::sqrt(2.0 / H[0][0]) * inflate;
-    } else if (nd == 2) {
-        const double det = H[0][0] * H[1][1] - H[0][1] * H[1][0];
-        if (det > 0 && H[0][0] > 0) {
-            sig[0] = std::sqrt(2.0 * H[1][1] / det) * inflate;
-            sig[1] = std::sqrt(2.0 * H[0][0] / det) * inflate;
+    return sigmasFromHessian(H, std::sqrt(std::max(1.0, chi2PerDof)));
+}
+
+CurvatureSigmas sigmasFromHessian(const std::vector<std::vector<double>>& H, double inflate) {
+    const Eigen::Index nd = Eigen::Index(H.size());
+    Eigen::MatrixXd A(nd, nd);
+    for (Eigen::Index i = 0; i < nd; ++i)
+        for (Eigen::Index j = 0; j < nd; ++j) A(i, j) = H[size_t(i)][size_t(j)];
+    CurvatureSigmas out;
+    out.sigma.assign(size_t(nd), std::numeric_limits<double>::quiet_NaN());
+    // LDLᵀ with symmetric pivoting: A is positive definite iff every pivot D_k > 0 (Sylvester's law of
+    // inertia); a NaN entry (a failed evaluation) fails the test too.
+    const Eigen::LDLT<Eigen::MatrixXd> ldlt(A);
+    bool pd = ldlt.info() == Eigen::Success;
+    for (Eigen::Index k = 0; pd && k < nd; ++k) pd = ldlt.vectorD()(k) > 0;
+    out.positiveDefinite = pd && nd > 0;
+    if (!out.positiveDefinite) {
+        // The eigenvalues say which way it fails (a negative one: a saddle; ≈ 0: a flat direction).
+        std::string ev;
+        if (A.allFinite()) {
+            const Eigen::SelfAdjointEigenSolver<Eigen::MatrixXd> eig(A, Eigen::EigenvaluesOnly);
+            for (Eigen::Index k = 0; k < nd; ++k) {
+                char b[32];
+                std::snprintf(b, sizeof b, "%s%.3g", k ? ", " : "", eig.eigenvalues()(k));
+                ev += b;
+            }
+        } else {
+            ev = "not finite";
         }
-    } else {
-        for (size_t i = 0; i < nd; ++i)
-            if (H[i][i] > 0) sig[i] = std::sqrt(2.0 / H[i][i]) * inflate;  // diagonal only (lower bound)
+        out.problem = std::string("the Hessian of chi2 at the minimum is not positive definite (") +
+                      (nd == 1 ? "curvature " : "eigenvalues ") + ev +
+                      " in the search coordinates): no 1-sigma from the curvature";
+        return out;
     }
-    return sig;
+    // C = 2 H⁻¹ from the factorisation (for one parameter exactly 2/H, as the former hand inversion).
+    const Eigen::MatrixXd inv = ldlt.solve(Eigen::MatrixXd::Identity(nd, nd));
+    for (Eigen::Index i = 0; i < nd; ++i) out.sigma[size_t(i)] = std::sqrt(2.0 * inv(i, i)) * inflate;
+    return out;
 }
 
 double CandidateScore::bic() const { return chi2Train + parameters * std::log(std::max(nTrain, 1.0)); }

@@ -15,8 +15,8 @@
 //    simpler one, Occam), and (3) its χ² on the held-out series is consistent with the noise (0.999
 //    quantile) and lower than the baseline's there. Otherwise the verdict is `unexplained`: the
 //    residual is above the noise and no candidate explains it — never a forced name.
-//  * The 0.999 quantile of χ²(ν) uses the Wilson–Hilferty (1931) cube-root approximation,
-//    ν (1 − 2/(9ν) + z sqrt(2/(9ν)))³ with z = 3.0902, accurate to < 0.5 % for ν ≥ 10.
+//  * The 0.999 quantile of χ²(ν) is exact: the inverse of the regularised lower incomplete gamma
+//    function P(ν/2, x/2) = p (Abramowitz & Stegun 26.4.19), from Boost.Math.
 #include <cstdint>
 #include <functional>
 #include <string>
@@ -27,8 +27,9 @@ namespace rasp {
 constexpr double kBicMargin = 10.0;
 constexpr double kConsistencyQuantile = 0.999;
 
-/// Wilson–Hilferty approximation of the p-quantile of χ²(dof); p in {0.95, 0.99, 0.999} (the z values
-/// are tabulated), dof ≥ 1.
+/// The p-quantile of χ²(dof): x with P(dof/2, x/2) = p (Boost.Math, to double precision); any p in
+/// (0, 1), else InputError. A dof below 1 is taken as 1 (a diagnosis with fewer data than nuisance
+/// parameters still gets a finite threshold, as before).
 double chi2Quantile(double dof, double p);
 
 /// Result of a bounded minimisation.
@@ -48,11 +49,26 @@ Minimum minimize1D(const std::function<double(double)>& f, double lo, double hi,
 Minimum minimizeBox(const std::function<double(const std::vector<double>&)>& f, const std::vector<double>& lo,
                     const std::vector<double>& hi, int grid, double ftol, int maxEval);
 
-/// 1σ uncertainties of the arguments from the curvature of χ² at the minimum (Δχ² = 1; Hessian by
-/// central differences with step h per axis), each inflated by sqrt(χ²/dof) when that exceeds 1
-/// (Birge ratio: the residual is larger than the noise explains). NaN where the curvature is not positive.
-std::vector<double> curvatureSigmas(const std::function<double(const std::vector<double>&)>& f, const Minimum& m,
-                                    const std::vector<double>& h, double chi2PerDof);
+/// 1σ uncertainties of the arguments of a χ² minimum, and whether they exist.
+struct CurvatureSigmas {
+    std::vector<double> sigma;      ///< 1σ per argument (units of the argument); NaN if not positiveDefinite
+    bool positiveDefinite = false;  ///< the Hessian of χ² at the minimum is positive definite
+    std::string problem;            ///< empty, or why there is no σ (the Hessian's eigenvalues)
+};
+
+/// 1σ from the curvature of χ² at the minimum, any number of arguments: near the minimum
+/// χ²(u) ≈ χ²_min + ½ δᵀ H δ, so the Δχ² = 1 contour gives the covariance C = 2 H⁻¹ (the Fisher
+/// information of −2 ln L = χ² is H/2) and σ_i = sqrt(2 (H⁻¹)_ii), correlations included. H by central
+/// differences with step h_i per axis (f at m.u ± h_i e_i ± h_j e_j; m.f must be f(m.u)). Each σ is
+/// inflated by sqrt(χ²/dof) when that exceeds 1 (Birge ratio: the residual is larger than the noise
+/// explains). A Hessian that is not positive definite (a flat or saddle direction: a parameter at a
+/// bound, or one the data do not determine) has no σ: every sigma is NaN and `problem` says so.
+CurvatureSigmas curvatureSigmas(const std::function<double(const std::vector<double>&)>& f, const Minimum& m,
+                                const std::vector<double>& h, double chi2PerDof);
+
+/// σ_i = sqrt(2 (H⁻¹)_ii) · inflate for a symmetric Hessian H of χ² (the step after the differences in
+/// curvatureSigmas): Cholesky-type LDLᵀ with pivoting, positive definite if every pivot is positive.
+CurvatureSigmas sigmasFromHessian(const std::vector<std::vector<double>>& H, double inflate);
 
 /// One candidate cause after fitting and judging on held-out data.
 struct CandidateScore {

@@ -5,6 +5,7 @@
 
 #include "sandbox/cli/command_options.h"
 #include "sandbox/core/errors.h"
+#include "sandbox/track/track_camera.h"
 
 namespace rasp::cli {
 
@@ -12,17 +13,11 @@ namespace {
 
 /// Comma-separated finite numbers, or a message naming `option` and the text.
 std::vector<double> numberList(const std::string& option, const std::string& value, const std::string& expected) {
-    std::vector<double> v;
-    std::stringstream ss(value);
-    std::string item;
-    while (std::getline(ss, item, ',')) {
-        char* end = nullptr;
-        const double x = std::strtod(item.c_str(), &end);
-        if (item.empty() || *end != '\0' || !std::isfinite(x))
-            badCommandLine(option + ": expected " + expected + ", found '" + value + "'");
-        v.push_back(x);
+    try {
+        return parseNumberList(option, value);
+    } catch (const InputError&) {
+        badCommandLine(option + ": expected " + expected + ", found '" + value + "'");
     }
-    return v;
 }
 
 /// An option whose text is turned into a value by `convert` after parsing; the track layer's own

@@ -170,7 +170,7 @@ CalibratedCamera readCameraCalibration(const std::string& path) {
     return parseCameraCalibration(s.str(), path);
 }
 
-WorldPlane parsePlaneOption(const std::string& option, const std::string& value) {
+std::vector<double> parseNumberList(const std::string& option, const std::string& value) {
     std::vector<double> v;
     std::stringstream ss(value);
     std::string item;
@@ -181,6 +181,11 @@ WorldPlane parsePlaneOption(const std::string& option, const std::string& value)
             throw InputError(option + ": expected numbers separated by commas, found '" + value + "'");
         v.push_back(x);
     }
+    return v;
+}
+
+WorldPlane parsePlaneOption(const std::string& option, const std::string& value) {
+    const std::vector<double> v = parseNumberList(option, value);
     WorldPlane p;
     // "--plane-y 0", "--surface-z 0.038": the option's last letter names the normal's axis.
     const char axis = option.size() >= 3 && option[option.size() - 2] == '-' ? option.back() : 0;

@@ -18,6 +18,7 @@
 // are kept so that errors point at the user's file.
 #include <array>
 #include <string>
+#include <vector>
 
 #include "sandbox/core/types.h"
 
@@ -68,5 +69,8 @@ CalibratedCamera parseCameraCalibration(const std::string& text, const std::stri
 /// "--plane-y 0" style planes (an option ending in -x, -y or -z: the plane normal to that axis through
 /// that coordinate) and "--plane px,py,pz,nx,ny,nz". Throws InputError naming `option`.
 WorldPlane parsePlaneOption(const std::string& option, const std::string& value);
+
+/// "1,2.5,-3": comma-separated finite numbers. Throws InputError naming `option` and the text.
+std::vector<double> parseNumberList(const std::string& option, const std::string& value);
 
 }  // namespace rasp

@@ -14,8 +14,8 @@
 // How the kernel uses it: at first touch the host-owned history is zero; the kernel stores the impact
 // normal speed there, and for the rest of that contact the Hertz dashpot has the damping β that makes
 // the clamped Hertz contact rebound with e(v_imp) (restitution_calibration.h). β(e) comes from a table
-// of the dimensionless clamped-contact restitution, built once per process (≈ 0.3 s), because the exact
-// bisection costs ≈ 40 ms and would run at every impact.
+// of the dimensionless clamped-contact restitution, built once per process, because the exact
+// bisection is far too slow to run at every impact (docs/performance.md, "Design decisions").
 namespace rasp {
 
 /// e_Th(v) of Thornton (1997) eq. 41 for impact speed v ≥ 0 and yield velocity vy > 0 [m/s]; 1 for v ≤ vy.

@@ -4,9 +4,9 @@
 // Why. A sphere impostor writes its depth (gl_FragDepth), which turns off llvmpipe's early depth test,
 // so every covered pixel of every sphere is shaded, hidden or not; sorting front to back, even with a
 // conservative-depth declaration (layout(depth_greater)), changed nothing measurable. In the benchmark
-// scene (40 000 spheres in a bed 20 spheres deep seen from the side, 1280 × 800; README.md in this
-// directory) culling leaves 8 462 spheres to draw and the frame rate goes from 7–9 to 16–17 frames/s;
-// the culling itself takes 10–16 ms of the frame's ~60.
+// scene (40 000 spheres in a bed 20 spheres deep seen from the side; README.md in this directory)
+// culling leaves about a fifth of the spheres to draw and about doubles the frame rate, for a fraction
+// of the frame's time (figures: docs/performance.md, "Design decisions").
 //
 // How. Spheres are visited nearest first (by z − r). The image is divided into 2 × 2-pixel tiles; each
 // tile remembers the smallest far bound (z + r) of a sphere that certainly covers all its pixel centres.

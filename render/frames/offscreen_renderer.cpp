@@ -25,8 +25,8 @@
 // its outline is the exact perspective silhouette (the tests check its pixels against the pinhole
 // model). Writing gl_FragDepth turns off llvmpipe's early depth test, so hidden spheres would still be
 // shaded; render/frames/occlusion_culling.h removes those that nearer spheres certainly hide, on the CPU,
-// while llvmpipe's threads draw the meshes. The two benchmark cylinders alone cost about 16 ms a frame:
-// their end caps are fans of 750 slivers, which llvmpipe rasterises slowly.
+// while llvmpipe's threads draw the meshes. The two benchmark cylinders are a large share of a frame:
+// their end caps are fans of hundreds of slivers, which llvmpipe rasterises slowly.
 //
 // Deterministic output. No multisampling, dithering or blending; llvmpipe rasterises each tile in
 // primitive submission order whatever its thread count, and the inputs are submitted in the caller's

@@ -50,9 +50,9 @@ bool writeRows(png_structp png, png_infop info, const Image& image) {
     png_set_IHDR(png, info, static_cast<png_uint_32>(image.width), static_cast<png_uint_32>(image.height), 8,
                  PNG_COLOR_TYPE_RGB, PNG_INTERLACE_NONE, PNG_COMPRESSION_TYPE_BASE, PNG_FILTER_TYPE_BASE);
     png_set_sRGB(png, info, PNG_sRGB_INTENT_PERCEPTUAL);
-    // Speed over size, measured on a 1280 x 800 frame of 40 000 spheres: zlib level 1 with the "up"
-    // filter encodes in 16 ms (485 kB); libpng's defaults (level 6, adaptive filters) take 88–150 ms
-    // for 12–15 % smaller files.
+    // Speed over size: zlib level 1 with the "up" filter encodes a frame several times faster than
+    // libpng's defaults (level 6, adaptive filters) for files only slightly larger (docs/performance.md,
+    // "Design decisions").
     png_set_compression_level(png, 1);
     png_set_filter(png, PNG_FILTER_TYPE_BASE, PNG_FILTER_UP);
     png_write_info(png, info);

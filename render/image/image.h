@@ -28,7 +28,7 @@ struct Image {
     bool contains(int column, int row) const { return column >= 0 && row >= 0 && column < width && row < height; }
 };
 
-/// The PNG file's bytes: 8-bit RGB, zlib level 1 with the "up" filter (fast: 16 ms for 1280 × 800);
+/// The PNG file's bytes: 8-bit RGB, zlib level 1 with the "up" filter (fast; docs/performance.md);
 /// chunks IHDR, sRGB (the values are display-encoded), IDAT, IEND and nothing else (no tIME or text),
 /// so the same image always gives the same bytes. Throws std::runtime_error if libpng fails.
 std::string encodePng(const Image& image);

@@ -5,7 +5,7 @@
 // angle (the plate angle when the body has slid `slip_distance` along the plate, as
 // experiment.inclined_plane reports it) and the slide s(t) down the slope.
 //
-// Why it is not simply Simulation::step over the scene (12.5 s at dt 3e-6, 4.2 M steps, ≈ 20 s):
+// Why it is not simply Simulation::step over the scene (millions of steps for one tilt, tens of seconds):
 //  * Frame. The plate is held at its initial pose and gravity is turned about the tilt axis by −Δ(t):
 //    in the plate's frame that is the same loading. The fictitious forces the real rotation adds are
 //    ω² L ≈ (3.5e-3 rad/s)² · 5 mm ≈ 6e-8 m/s² and L dω/dt = 0 (constant rate), 1e-8 of g.

@@ -41,8 +41,8 @@ public:
     /// Output order: Face, then Edge, then Vertex contacts, each by increasing triangle index.
     /// Thread-safe for concurrent calls on the same collider (no shared mutable state; Bullet's quantised
     /// tree is walked with its recursive traversal, which, unlike the stackless ones, writes no global).
-    /// Cost (g++ -O2, this machine): ≈ 0.1 µs for a sphere inside the mesh box but away from triangles,
-    /// ≈ 1.3–1.6 µs for a 1 mm sphere touching a 4 224-triangle cylinder of 0.3 mm × 100 mm slivers.
+    /// Cost: a sphere away from the triangles is rejected an order of magnitude faster than one that
+    /// touches a mesh of slivers (figures: docs/performance.md, "Design decisions").
     /// A non-finite centre or a radius that is not > 0 gives no contacts.
     void query(const Vec3& centreLocal, double radius, std::vector<TriangleHit>& out) const;
 

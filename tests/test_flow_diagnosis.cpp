@@ -10,6 +10,7 @@
 #include <random>
 
 #include "sandbox/cli/command_line.h"
+#include "sandbox/core/json.h"
 #include "sandbox/diagnose/diagnose_command.h"
 #include "sandbox/core/errors.h"
 #include "sandbox/diagnose/flight_simulator.h"

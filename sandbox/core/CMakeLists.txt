@@ -10,6 +10,7 @@ add_library(rasp_core STATIC
   binary_blob.h
   errors.h
   json.h
+  json_fwd.h
   parallel_loop.h
   subprocess.h
   time_format.h

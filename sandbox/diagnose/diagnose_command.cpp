@@ -1,4 +1,5 @@
 #include "sandbox/diagnose/diagnose_command.h"
+#include "sandbox/core/json.h"
 
 #include <cstdio>
 

@@ -3,7 +3,7 @@
 #include <cstdint>
 #include <string>
 
-#include "sandbox/core/json.h"
+#include "sandbox/core/json_fwd.h"
 
 namespace rasp {
 

@@ -1,4 +1,5 @@
 #include "sandbox/output/flow_metrics.h"
+#include "sandbox/core/json.h"
 
 #include <algorithm>
 #include <cmath>

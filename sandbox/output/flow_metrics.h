@@ -14,7 +14,7 @@
 #include <string>
 #include <vector>
 
-#include "sandbox/core/json.h"
+#include "sandbox/core/json_fwd.h"
 #include "sandbox/scene/scene.h"
 #include "sandbox/engine/world.h"
 

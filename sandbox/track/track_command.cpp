@@ -1,4 +1,5 @@
 #include "sandbox/track/track_command.h"
+#include "sandbox/core/json.h"
 
 #include <chrono>
 #include <cmath>

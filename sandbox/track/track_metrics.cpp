@@ -1,4 +1,5 @@
 #include "sandbox/track/track_metrics.h"
+#include "sandbox/core/json.h"
 
 #include <algorithm>
 #include <cmath>

@@ -19,7 +19,7 @@
 #include <vector>
 
 #include "sandbox/output/flow_angles.h"
-#include "sandbox/core/json.h"
+#include "sandbox/core/json_fwd.h"
 #include "sandbox/track/track_camera.h"
 #include "sandbox/track/track_link.h"
 

@@ -120,6 +120,11 @@ add_executable(rasp_tests
   tests/test_tracker.cpp
 )
 target_link_libraries(rasp_tests PRIVATE rasp_cli doctest::doctest)
+# doctest, Eigen and nlohmann's json are in nearly every test file: parsed once. test_main.cpp defines
+# doctest's main before including it, so it keeps its own include.
+target_precompile_headers(rasp_tests PRIVATE <doctest/doctest.h> ${CMAKE_SOURCE_DIR}/sandbox/core/types.h
+  ${CMAKE_SOURCE_DIR}/sandbox/core/json.h)
+set_source_files_properties(tests/test_main.cpp PROPERTIES SKIP_PRECOMPILE_HEADERS ON)
 # The sweep tests run cases through the sandbox binary.
 add_dependencies(rasp_tests sandbox)
 target_compile_definitions(rasp_tests PRIVATE RASP_SANDBOX_EXE="$<TARGET_FILE:sandbox>" RASP_SOURCE_DIR="${CMAKE_SOURCE_DIR}")

@@ -20,3 +20,5 @@ add_executable(sandbox main.cpp)
 target_link_libraries(sandbox PRIVATE rasp_cli)
 # The README calls build/sandbox
 set_target_properties(sandbox PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR})
+# CLI11 and nlohmann's json are large header-only libraries that every file here includes: parsed once.
+target_precompile_headers(rasp_cli PRIVATE <CLI/CLI.hpp> ${PROJECT_SOURCE_DIR}/sandbox/core/json.h)

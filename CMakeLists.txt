@@ -108,6 +108,7 @@ add_executable(rasp_tests
   tests/test_neighbor_list.cpp
   tests/test_render.cpp
   tests/test_render_command.cpp
+  tests/test_restitution_resolution.cpp
   tests/test_rolling_energy.cpp
   tests/test_run_outputs.cpp
   tests/test_scene_errors.cpp

@@ -41,11 +41,14 @@ struct ContactGeometry {
     Vec3 omegaRel;    ///< ω_i − ω_j [rad/s]
 };
 
-/// Per-contact history owned by the host; a kernel reads and updates it. Zero when a contact opens.
+/// Per-contact history owned by the host; a kernel reads and updates it. Default-constructed (ContactHistory{})
+/// when a contact opens.
 struct ContactHistory {
     Vec3 shear = Vec3::Zero();   ///< tangential spring displacement s [m]
     Vec3 rolling = Vec3::Zero(); ///< EPSD2 rolling spring moment M_r [N·m]
-    double impactSpeed = 0;      ///< normal approach speed at first touch [m/s] (velocity-dependent e)
+    // Set at first touch of a damped pair (hertz_mindlin_epsd2.h); dampFactor < 0 marks a new contact.
+    double dampFactor = -1;      ///< −2 sqrt(5/6) β of this contact, β for its impact speed and step [-]
+    double onsetOverlap = 0;     ///< overlap first detected, the origin of the contact's overlap [m]
     double slip = 0;             ///< slip since the contact last stuck [m] (kept only for slip-weakening pairs)
 };
 

@@ -6,9 +6,9 @@
 //
 // The normal force never pulls: F_n = max(0, k_n δ − γ_n v_n). Non-cohesive grains cannot transmit
 // tension, and an attractive dashpot force would make Coulomb friction act on more than the normal
-// impulse. The damping coefficient β is fitted so that this clamped law rebounds with the input e at
-// every impact speed (restitution_calibration.h); the standard β = ln e / sqrt(ln² e + π²) would give
-// 0.65 → 0.6745 (docs/physics.md, "Restitution"). Verified by tests/test_chung_ooi.cpp (Chung & Ooi 2011 test 3).
+// impulse. The damping coefficient β is fitted so that this clamped law, integrated at the contact's own
+// time step, rebounds with the input e at every impact speed (restitution_calibration.h); the standard
+// β = ln e / sqrt(ln² e + π²) would give 0.65 → 0.6745 (docs/physics.md, "Restitution"). Verified by tests/test_chung_ooi.cpp (Chung & Ooi 2011 test 3).
 #include <algorithm>
 #include <cmath>
 
@@ -24,13 +24,15 @@ struct Stiffness {
     double gammaT;  ///< γ_t = −2 sqrt(5/6) β sqrt(S_t m*) [N·s/m]
 };
 
-inline Stiffness stiffness(const PairCoeffs& p, const ContactGeometry& g) {
-    const double sqrtRd = std::sqrt(g.rEff * g.overlap);
+/// overlap: the contact's δ ≥ 0 [m] and dampFactor: its −2 sqrt(5/6) β (for a damped pair both set at first
+/// touch, hertz_mindlin_epsd2.h).
+inline Stiffness stiffness(const PairCoeffs& p, const ContactGeometry& g, double overlap, double dampFactor) {
+    const double sqrtRd = std::sqrt(g.rEff * overlap);
     const double sn = 2.0 * p.eStar * sqrtRd;
     Stiffness k;
     k.kn = (2.0 / 3.0) * sn;
     k.st = 8.0 * p.gStar * sqrtRd;
-    k.gammaN = p.dampFactor * std::sqrt(sn * g.mEff);
+    k.gammaN = dampFactor * std::sqrt(sn * g.mEff);
     k.gammaT = k.gammaN * p.tangentDampRatio;  // sqrt(S_t m*) = sqrt(S_n m*) sqrt(S_t/S_n)
     return k;
 }

@@ -1,7 +1,11 @@
 #include "contact_models/restitution_calibration.h"
 
 #include <algorithm>
+#include <array>
 #include <cmath>
+#include <memory>
+#include <mutex>
+#include <vector>
 
 namespace rasp {
 
@@ -30,6 +34,29 @@ double clampedHertzRestitution(double zeta) {
     return -u;
 }
 
+double discreteClampedRestitution(double zeta, double h) {
+    // The engine's step (simulation.cpp): v += h/2 a; x += h v; a = F(x, v); v += h/2 a, with the force
+    // seeing the half-step velocity. The contact's first step has x = 0 (the detected overlap is its
+    // origin), so its force is zero and the state after it is x = 0, u = 1.
+    double x = 0, u = 1, a = 0;
+    for (long k = 0; k < 100000000L; ++k) {
+        const double vh = u + 0.5 * h * a;
+        x += h * vh;
+        if (x > 0) {
+            const double s = std::sqrt(x);
+            const double f = x * s + zeta * std::sqrt(s) * vh;  // x^{3/2} + ζ x^{1/4} u
+            a = f > 0 ? -f : 0.0;
+        } else {
+            a = 0;
+        }
+        u = vh + 0.5 * h * a;
+        // Separating with zero force: the spring only weakens relative to the dashpot from here on, so
+        // the force stays zero (F ∝ x^{1/4} (x^{5/4} − ζ|u|)) and the speed is final.
+        if (u < 0 && a == 0) return -u;
+    }
+    return -u;
+}
+
 double dampingBetaForRestitution(double e) {
     if (e >= 1.0) return 0.0;
     // e(ζ) decreases monotonically from 1 at ζ = 0.
@@ -40,6 +67,77 @@ double dampingBetaForRestitution(double e) {
         (clampedHertzRestitution(mid) > e ? lo : hi) = mid;
     }
     return -0.5 * (lo + hi) / std::sqrt(5.0);
+}
+
+double hertzDimensionlessStep(double dt, double eStar, double rEff, double mEff, double w) {
+    if (!(w > 0)) return 0.0;
+    // τ = L / w = (m*/K)^{2/5} w^{-1/5}, K = 4/3 E* sqrt(R*)
+    const double k = (4.0 / 3.0) * eStar * std::sqrt(rEff);
+    return dt * std::pow(k / mEff, 0.4) * std::pow(w, 0.2);
+}
+
+namespace {
+
+/// e_h(ζ_k, h_j) on rows ζ_k = ζ_max (k/K)² (quadratic: e(ζ) bends most near ζ = 0; linear interpolation
+/// between rows then errs by < 1e-4 relative for e ≥ 0.1) and columns h_j = j Δh. Column 0 is the exact
+/// (h → 0) contact. A column is computed on first use: the settling bed meets small h, the cutters
+/// large h, and no run needs all of them. e_h oscillates in h with period ≈ h/N (one step more or less
+/// before separation, amplitude ≈ 0.05 % at e = 0.65 and N = 20); Δh = 5e-4 resolves it with ≥ 10 columns
+/// per period at N ≤ 25.
+class DiscreteBetaTable {
+public:
+    static constexpr int kRows = 256;
+    static constexpr double kDh = 5e-4;
+    static constexpr int kCols = int(kMaxCalibratedStep / kDh + 0.5) + 1;
+
+    DiscreteBetaTable() : zetaMax_(-std::sqrt(5.0) * dampingBetaForRestitution(0.02)), cols_(kCols) {}
+
+    double beta(double e, double h) const {
+        if (e >= 1.0) return 0.0;
+        const double t = std::clamp(h / kDh, 0.0, double(kCols - 1));
+        const int j = std::min(int(t), kCols - 2);
+        const double w = t - j;
+        const double z0 = zetaFor(column(j), e);
+        const double z1 = w > 0 ? zetaFor(column(j + 1), e) : z0;
+        return -((1 - w) * z0 + w * z1) / std::sqrt(5.0);
+    }
+
+private:
+    struct Column {
+        std::once_flag once;
+        std::array<double, kRows + 1> e{};
+    };
+
+    double rowZeta(int k) const { return zetaMax_ * double(k) * double(k) / (double(kRows) * kRows); }
+
+    const std::array<double, kRows + 1>& column(int j) const {
+        Column& c = cols_[j];
+        std::call_once(c.once, [&] {
+            for (int k = 0; k <= kRows; ++k)
+                c.e[k] = j == 0 ? clampedHertzRestitution(rowZeta(k)) : discreteClampedRestitution(rowZeta(k), j * kDh);
+        });
+        return c.e;
+    }
+
+    /// ζ with e_h(ζ) = e in one column (e descending in k; linear between rows).
+    double zetaFor(const std::array<double, kRows + 1>& col, double e) const {
+        if (e <= col.back()) return rowZeta(kRows);
+        const auto it = std::lower_bound(col.begin(), col.end(), e, [](double a, double b) { return a > b; });
+        const int k = std::max(1, int(it - col.begin()));
+        // e above row 0 (the discrete elastic contact may rebound a little below 1): no damping.
+        const double w = std::clamp((col[k - 1] - e) / (col[k - 1] - col[k]), 0.0, 1.0);
+        return (1 - w) * rowZeta(k - 1) + w * rowZeta(k);
+    }
+
+    double zetaMax_;
+    mutable std::vector<Column> cols_;
+};
+
+}  // namespace
+
+double discreteDampingBeta(double e, double h) {
+    static const DiscreteBetaTable table;  // thread-safe one-time construction (C++11 static init)
+    return table.beta(e, h);
 }
 
 }  // namespace rasp

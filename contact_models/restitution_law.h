@@ -11,11 +11,9 @@
 //     e(v) = e_0 · e_Th(v),
 // so `restitution_model` absent means e = e_0 at every speed, as before.
 //
-// How the kernel uses it: at first touch the host-owned history is zero; the kernel stores the impact
-// normal speed there, and for the rest of that contact the Hertz dashpot has the damping β that makes
-// the clamped Hertz contact rebound with e(v_imp) (restitution_calibration.h). β(e) comes from a table
-// of the dimensionless clamped-contact restitution, built once per process, because the exact
-// bisection is far too slow to run at every impact (docs/performance.md, "Design decisions").
+// How the kernel uses it: at first touch (hertz_mindlin_epsd2.h) the impact normal speed gives e(v_imp),
+// and the contact keeps, for its whole duration, the damping β that makes the clamped Hertz contact
+// rebound with e(v_imp) at the contact's own time step (restitution_calibration.h).
 namespace rasp {
 
 /// e_Th(v) of Thornton (1997) eq. 41 for impact speed v ≥ 0 and yield velocity vy > 0 [m/s]; 1 for v ≤ vy.

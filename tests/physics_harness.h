@@ -61,6 +61,7 @@ struct MaterialSpec {
 struct PairSpec {
     std::string a, b;
     double e = 1, mu = 0, muR = 0;
+    double yieldVelocity = 0;  ///< > 0: restitution_model {law: thornton, yield_velocity} [m/s]
 };
 struct SphereSpec {
     Vec3 x = Vec3::Zero();
@@ -86,6 +87,8 @@ struct SceneSpec {
     int threads = 0;
     double dt = 0, duration = 1.0;
     std::optional<double> impactSpeed;
+    std::optional<double> minStepsPerContact;  ///< time.min_steps_per_contact (the engine's default: 50)
+    std::optional<double> maxRayleighFraction; ///< time.max_rayleigh_fraction (the engine's default: 0.3)
     std::vector<MaterialSpec> materials;
     std::vector<PairSpec> pairs;
     std::vector<ListGroup> groups;
@@ -100,14 +103,20 @@ struct SceneSpec {
         if (threads > 0) y << "threads: " << threads << "\n";
         y << "time:\n  dt: " << num(dt) << "\n  duration: " << num(duration) << "\n";
         if (impactSpeed) y << "  impact_speed: " << num(*impactSpeed) << "\n";
+        if (minStepsPerContact) y << "  min_steps_per_contact: " << num(*minStepsPerContact) << "\n";
+        if (maxRayleighFraction) y << "  max_rayleigh_fraction: " << num(*maxRayleighFraction) << "\n";
         y << "materials:\n";
         for (const MaterialSpec& m : materials)
             y << "  " << m.name << ": {youngs_modulus: " << num(m.E) << ", poisson_ratio: " << num(m.nu)
               << ", density: " << num(m.rho) << "}\n";
         y << "interactions:\n";
-        for (const PairSpec& p : pairs)
+        for (const PairSpec& p : pairs) {
             y << "  - {pair: [" << p.a << ", " << p.b << "], restitution: " << num(p.e) << ", friction: " << num(p.mu)
-              << ", rolling_friction: " << num(p.muR) << "}\n";
+              << ", rolling_friction: " << num(p.muR);
+            if (p.yieldVelocity > 0)
+                y << ", restitution_model: {law: thornton, yield_velocity: " << num(p.yieldVelocity) << "}";
+            y << "}\n";
+        }
         if (!groups.empty() || !extraParticles.empty()) {
             y << "particles:\n";
             for (const ListGroup& g : groups) {

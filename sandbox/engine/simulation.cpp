@@ -239,8 +239,10 @@ double Simulation::elasticEnergy() const {
 
 namespace {
 // Version 2: the neighbour list's unused reverse index is no longer stored.
-constexpr char kMagic[8] = {'R', 'A', 'S', 'P', 'R', 'S', 'T', '2'};
+// Format 3: the contact history holds each damped contact's β and overlap origin (contact_types.h).
+constexpr char kMagic[8] = {'R', 'A', 'S', 'P', 'R', 'S', 'T', '3'};
 constexpr char kMagicV1[8] = {'R', 'A', 'S', 'P', 'R', 'S', 'T', '1'};
+constexpr char kMagicV2[8] = {'R', 'A', 'S', 'P', 'R', 'S', 'T', '2'};
 
 }  // namespace
 
@@ -274,9 +276,11 @@ void Simulation::saveRestart(const std::string& path, const std::string& observe
 
 std::string Simulation::loadRestart(const std::string& path) {
     const std::string buf = readWholeFile(path);
-    if (buf.size() >= 8 && std::memcmp(buf.data(), kMagicV1, 8) == 0)
-        throw InputError("restart file '" + path + "' was written by an older rasp-dem (format 1; this build reads "
-                         "format 2): rerun the scene from its start, or resume it with the build that wrote it");
+    for (const char* old : {kMagicV1, kMagicV2})
+        if (buf.size() >= 8 && std::memcmp(buf.data(), old, 8) == 0)
+            throw InputError("restart file '" + path + "' was written by an older rasp-dem (format " +
+                             std::string(1, old[7]) + "; this build reads format 3): rerun the scene from its start, "
+                             "or resume it with the build that wrote it");
     if (buf.size() < 8 || std::memcmp(buf.data(), kMagic, 8) != 0)
         throw InputError("'" + path + "' is not a rasp-dem restart file");
     BlobReader in(buf, "restart file '" + path + "'", 8);

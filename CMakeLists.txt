@@ -93,6 +93,7 @@ add_executable(rasp_tests
   tests/test_chung_ooi_scenes.cpp
   tests/test_cli.cpp
   tests/test_compare.cpp
+  tests/test_compare_beds.cpp
   tests/test_cutter_generator.cpp
   tests/test_diagnose.cpp
   tests/test_dual_rasp.cpp

@@ -13,15 +13,22 @@
 // Azimuths of all designs are unwrapped about the baseline's circular mean before any statistic.
 #include "sandbox/compare/compare_command.h"
 
+#include <unistd.h>
+
 #include <cmath>
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
 #include <sstream>
+#include <atomic>
+#include <thread>
 
+#include "sandbox/compare/bed_spread.h"
+#include "sandbox/compare/compare_design.h"
 #include "sandbox/core/atomic_file.h"
 #include "sandbox/core/errors.h"
 #include "sandbox/core/json.h"
+#include "sandbox/core/subprocess.h"
 #include "sandbox/output/plot_script.h"
 #include "sandbox/run/run_command.h"
 #include "sandbox/scene/scene.h"
@@ -31,98 +38,31 @@ namespace rasp {
 
 namespace {
 namespace fs = std::filesystem;
-
-struct Design {
-    std::string label, dir;
-    bool results = false;  ///< given as a results folder (a run's or `sandbox track`'s): not run here
-    std::vector<double> speed, elevation, azimuth, mass, inCup;
-    bool fatesKnown = true;  ///< false for footage (fate "unknown"): no capture from it
-    Json metrics;
-};
-
-/// Finite values only: footage cannot observe every angle (NaN in metrics.csv), and such a metric is
-/// then compared over the cuttings that have it, or reported n/a.
-std::vector<double> finite(const std::vector<double>& v) {
-    std::vector<double> out;
-    for (double x : v)
-        if (std::isfinite(x)) out.push_back(x);
-    return out;
-}
-
-/// metrics.json member `key` of `j`, or a null Json if absent (tracker results have no loads or capture).
-const Json& member(const Json& j, const char* key) {
-    static const Json kNull;
-    return j.is_object() && j.contains(key) ? j[key] : kNull;
-}
-
-/// metrics.csv of a run: the columns the comparison needs.
-void readCuttings(Design& d) {
-    const std::string path = d.dir + "/metrics.csv";
-    std::ifstream in(path);
-    if (!in) throw InputError("cannot read '" + path + "' (did the scene have a metrics block?)");
-    std::string line;
-    std::getline(in, line);
-    std::vector<std::string> header;
-    {
-        std::stringstream ss(line);
-        std::string c;
-        while (std::getline(ss, c, ',')) header.push_back(c);
-    }
-    auto column = [&](const std::string& name) {
-        for (size_t k = 0; k < header.size(); ++k)
-            if (header[k] == name) return k;
-        throw InputError(path + ":1: missing column '" + name + "'");
-    };
-    const size_t cs = column("speed"), ce = column("elevation_deg"), ca = column("azimuth_deg"), cm = column("mass"),
-                 cf = column("fate");
-    int lineNo = 1;
-    while (std::getline(in, line)) {
-        ++lineNo;
-        if (line.empty()) continue;
-        std::vector<std::string> cells;
-        std::stringstream ss(line);
-        std::string c;
-        while (std::getline(ss, c, ',')) cells.push_back(c);
-        if (cells.size() != header.size())
-            throw InputError(path + ":" + std::to_string(lineNo) + ": expected " + std::to_string(header.size()) +
-                             " columns, found " + std::to_string(cells.size()));
-        d.speed.push_back(std::stod(cells[cs]));
-        d.elevation.push_back(std::stod(cells[ce]));
-        d.azimuth.push_back(std::stod(cells[ca]));
-        d.mass.push_back(std::stod(cells[cm]));
-        d.inCup.push_back(cells[cf] == "cup" ? 1.0 : 0.0);
-        if (cells[cf] == "unknown") d.fatesKnown = false;
-    }
-    if (!d.fatesKnown) d.inCup.clear();
-}
-
-std::string fmt(double v, int prec = 4) {
-    if (!std::isfinite(v)) return "n/a";
-    char b[64];
-    std::snprintf(b, sizeof b, "%.*g", prec, v);
-    return b;
-}
-std::string fmtCi(const Interval& ci) { return "[" + fmt(ci.lo) + ", " + fmt(ci.hi) + "]"; }
-bool excludesZero(const Interval& ci) { return std::isfinite(ci.lo) && (ci.lo > 0 || ci.hi < 0); }
-
-Statistic medianStat() {
-    return [](const std::vector<double>& v) { return percentile(v, 50.0); };
-}
-
-Json ciJson(const Interval& ci) { return Json::array({ci.lo, ci.hi}); }
-
+using compare::CompareReport;
+using compare::Design;
+using compare::ciJson;
+using compare::excludesZero;
+using compare::fmt;
+using compare::fmtCi;
+using compare::medianStat;
+using compare::member;
 
 /// The designs of the command line, in order: scene files (validated before any run starts) or the
-/// folders of finished runs / `sandbox track` footage. Labels are made unique.
-std::vector<Design> collectDesigns(const CompareOptions& opt) {
+/// folders of finished runs / `sandbox track` footage. Labels are made unique. bedGroups[d]: the particle
+/// groups of design d that load a bed scene (what --beds re-seeds).
+std::vector<Design> collectDesigns(const CompareOptions& opt, std::vector<std::vector<int>>& bedGroups) {
     std::vector<Design> designs;
     for (const std::string& scenePath : opt.scenes) {
         Design d;
+        std::vector<int> groups;
         if (fs::is_directory(scenePath)) {
             // A results folder: a finished run, or `sandbox track` footage (same metrics schema).
             if (!fs::is_regular_file(scenePath + "/metrics.json") || !fs::is_regular_file(scenePath + "/metrics.csv"))
                 throw InputError("'" + scenePath + "' is a folder without metrics.json and metrics.csv: compare takes "
                                  "scene files, or the output folders of runs with a metrics block or of sandbox track");
+            if (opt.beds > 1)
+                throw InputError("--beds " + std::to_string(opt.beds) + " runs every design on " + std::to_string(opt.beds) +
+                                 " beds, but '" + scenePath + "' is a results folder (one finished run): pass scene files");
             d.results = true;
             d.dir = scenePath;
             d.label = fs::path(scenePath).lexically_normal().filename().string();
@@ -132,44 +72,115 @@ std::vector<Design> collectDesigns(const CompareOptions& opt) {
             if (!scene.metrics.enabled)
                 throw InputError(scenePath + ": compare needs a 'metrics' block (the flow metrics it compares)");
             d.label = scene.name;
+            for (size_t g = 0; g < scene.particles.size(); ++g)
+                if (!scene.particles[g].bedScene.empty()) groups.push_back(int(g));
+            if (opt.beds > 1 && groups.empty())
+                throw InputError("--beds " + std::to_string(opt.beds) + ": " + scenePath +
+                                 " loads no bed scene (a particle group 'file: {scene: BED.yaml}'), so it has no other "
+                                 "bed realisation to run on; use --beds 1");
         }
         for (const Design& other : designs)
             if (other.label == d.label) d.label += "_" + std::to_string(designs.size() + 1);
         if (!d.results) d.dir = opt.outDir + "/" + d.label;
         designs.push_back(d);
+        bedGroups.push_back(groups);
     }
     return designs;
 }
 
-/// Runs the designs that are scenes (unless --reuse finds their metrics) and reads every design's
-/// cuttings and metrics. Returns 0, or the exit code of the run that did not complete.
-int runDesigns(const CompareOptions& opt, std::vector<Design>& designs) {
-    for (size_t k = 0; k < designs.size(); ++k) {
-        Design& d = designs[k];
-        const bool done = d.results || (opt.reuse && fs::exists(d.dir + "/metrics.json"));
-        if (!done) {
-            if (!opt.quiet)
-                std::fprintf(stderr, "[compare] design %zu/%zu: %s -> %s\n", k + 1, designs.size(),
-                             opt.scenes[k].c_str(), d.dir.c_str());
-            RunOptions o;
-            o.scenePath = opt.scenes[k];
-            o.outDir = d.dir;
-            o.overrides = opt.overrides;
-            o.quiet = opt.quiet;
-            const int rc = runScene(o);
-            if (rc != 0) {
-                std::fprintf(stderr, "[compare] design '%s' did not complete (exit %d); re-run the same command "
-                                     "with --reuse to keep the designs already done\n", d.label.c_str(), rc);
-                return rc;
-            }
-        }
-        readCuttings(d);
-        d.metrics = readJsonFile(d.dir + "/metrics.json");
-        d.speed = finite(d.speed);
-        d.elevation = finite(d.elevation);
-        d.azimuth = finite(d.azimuth);
-    }
+/// One run of a design on one bed realisation.
+struct PlannedRun {
+    size_t design;
+    int bed;
+    std::string dir;
+    std::vector<std::string> overrides;
+};
 
+/// Every run the comparison needs, design-major (with -j, the first runs of the baseline make different
+/// beds at once). --reuse skips runs whose metrics.json exists.
+std::vector<PlannedRun> planRuns(const CompareOptions& opt, std::vector<std::vector<Design>>& beds,
+                                 const std::vector<std::vector<int>>& bedGroups) {
+    std::vector<PlannedRun> runs;
+    for (size_t d = 0; d < beds.size(); ++d)
+        for (int k = 0; k < int(beds[d].size()); ++k) {
+            Design& run = beds[d][size_t(k)];
+            if (run.results) continue;
+            if (opt.beds > 1) run.dir = opt.outDir + "/" + run.label + "/bed_" + std::to_string(k);
+            if (opt.reuse && fs::exists(run.dir + "/metrics.json")) continue;
+            PlannedRun r{d, k, run.dir, opt.overrides};
+            if (opt.beds > 1)
+                for (int g : bedGroups[d]) r.overrides.push_back("particles." + std::to_string(g) + ".file.realisation=" + std::to_string(k));
+            runs.push_back(r);
+        }
+    return runs;
+}
+
+/// The `sandbox` binary child runs start: --sandbox-exe, else this process's own.
+std::string sandboxExecutable(const CompareOptions& opt) {
+    if (!opt.sandboxExe.empty()) return opt.sandboxExe;
+    char b[4096];
+    const ssize_t n = ::readlink("/proc/self/exe", b, sizeof b - 1);
+    if (n <= 0) throw InputError("cannot find the sandbox executable (/proc/self/exe) for --jobs");
+    return std::string(b, size_t(n));
+}
+
+/// Runs the planned runs: in this process one after the other (--jobs 1), or as --jobs child processes
+/// with threads/jobs OpenMP threads each. Returns 0, or the exit code of the first run that failed.
+int executeRuns(const CompareOptions& opt, const std::vector<PlannedRun>& runs) {
+    auto say = [&](size_t i, const PlannedRun& r) {
+        if (!opt.quiet)
+            std::fprintf(stderr, "[compare] run %zu/%zu: %s%s -> %s\n", i + 1, runs.size(), opt.scenes[r.design].c_str(),
+                         opt.beds > 1 ? (" on bed " + std::to_string(r.bed)).c_str() : "", r.dir.c_str());
+    };
+    auto failed = [&](const PlannedRun& r, int rc) {
+        std::fprintf(stderr, "[compare] %s did not complete (exit %d); re-run the same command with --reuse to keep "
+                             "the runs already done\n", r.dir.c_str(), rc);
+        return rc;
+    };
+    if (opt.jobs <= 1) {
+        for (size_t i = 0; i < runs.size(); ++i) {
+            say(i, runs[i]);
+            RunOptions o;
+            o.scenePath = opt.scenes[runs[i].design];
+            o.outDir = runs[i].dir;
+            o.overrides = runs[i].overrides;
+            o.quiet = opt.quiet;
+            if (const int rc = runScene(o); rc != 0) return failed(runs[i], rc);
+        }
+        return 0;
+    }
+    const std::string exe = sandboxExecutable(opt);
+    const int threads = std::max(1, int(std::thread::hardware_concurrency()) / opt.jobs);
+    std::vector<int> codes(runs.size(), 0);
+    std::atomic<size_t> next{0};
+    std::vector<std::thread> workers;
+    for (int w = 0; w < std::min<int>(opt.jobs, int(runs.size())); ++w)
+        workers.emplace_back([&] {
+            for (size_t i; (i = next++) < runs.size();) {
+                say(i, runs[i]);
+                std::vector<std::string> argv = {exe, "run", opt.scenes[runs[i].design], "-o", runs[i].dir, "--quiet",
+                                                 "--set", "threads=" + std::to_string(threads)};
+                for (const std::string& o : runs[i].overrides) argv.insert(argv.end(), {"--set", o});
+                const ExitStatus st = runProgram(argv, ChildStdout::Discard);
+                codes[i] = st.ok() ? 0 : st.code > 0 ? st.code : 1;
+                if (!st.ok()) std::fprintf(stderr, "[compare] %s\n", describeExit(commandLine(argv), st).c_str());
+            }
+        });
+    for (std::thread& t : workers) t.join();
+    for (size_t i = 0; i < runs.size(); ++i)
+        if (codes[i] != 0) return failed(runs[i], codes[i]);
+    return 0;
+}
+
+/// Runs what is missing and reads every run back. beds[d][k]: design d on bed k (k = 0 only without
+/// --beds; then beds[d][0] is the design itself).
+int runDesigns(const CompareOptions& opt, const std::vector<Design>& designs,
+               const std::vector<std::vector<int>>& bedGroups, std::vector<std::vector<Design>>& beds) {
+    beds.assign(designs.size(), {});
+    for (size_t d = 0; d < designs.size(); ++d) beds[d].assign(size_t(std::max(opt.beds, 1)), designs[d]);
+    if (const int rc = executeRuns(opt, planRuns(opt, beds, bedGroups)); rc != 0) return rc;
+    for (auto& runs : beds)
+        for (Design& run : runs) compare::readDesign(run);
     return 0;
 }
 
@@ -184,15 +195,6 @@ double unwrapAzimuths(std::vector<Design>& designs) {
 
     return centre;
 }
-
-/// The report being written: compare.json and compare.md side by side.
-struct CompareReport {
-    Json json;
-    std::ostringstream md;
-    int resamples = 0;
-    double confidence = 0.95;
-    uint64_t seed = 20261212;  ///< bootstrap seeds are seed + an offset per table and design
-};
 
 void writeDesignsTable(const std::vector<Design>& designs, double centre, CompareReport& rep) {
     const int B = rep.resamples;
@@ -365,24 +367,43 @@ void writeLoadTables(const std::vector<Design>& designs, CompareReport& rep) {
 
 int compareCommand(const CompareOptions& opt) {
     if (opt.scenes.size() < 2) throw InputError("compare needs at least two scene files");
+    if (opt.beds < 1) throw InputError("--beds: expected a number of beds >= 1, found " + std::to_string(opt.beds));
+    if (opt.beds == 2)
+        throw InputError("--beds 2: an interval over beds needs at least 3 of them (with 2 the Student-t factor is "
+                         "12.7 and the interval says nothing); use --beds 1 or --beds 3 or more");
     ensureDirectory(opt.outDir);
-    std::vector<Design> designs = collectDesigns(opt);
-    if (const int rc = runDesigns(opt, designs); rc != 0) return rc;
-    const double centre = unwrapAzimuths(designs);
+    std::vector<std::vector<int>> bedGroups;
+    const std::vector<Design> designs = collectDesigns(opt, bedGroups);
+    std::vector<std::vector<Design>> beds;
+    if (const int rc = runDesigns(opt, designs, bedGroups, beds); rc != 0) return rc;
+    // Azimuths of every run unwrapped about one centre (the baseline's first run).
+    std::vector<Design*> all;
+    for (auto& runs : beds)
+        for (Design& run : runs) all.push_back(&run);
+    std::vector<Design> firsts;
+    for (auto& runs : beds) firsts.push_back(runs[0]);
+    const double centre = unwrapAzimuths(firsts);
+    for (Design* run : all) run->azimuth = unwrapAboutDeg(run->azimuth, centre);
+    for (size_t d = 0; d < beds.size(); ++d) firsts[d] = beds[d][0];
     CompareReport rep;
     rep.resamples = opt.resamples;
     rep.json = Json::object();
-    writeDesignsTable(designs, centre, rep);
-    writeMetricTables(designs, rep);
-    writeCaptureTable(designs, rep);
-    writeLoadTables(designs, rep);
+    writeDesignsTable(firsts, centre, rep);
+    if (opt.beds > 1) {
+        compare::writeBedSpreadTables(beds, rep);
+        rep.md << "## Bed 0 alone\n\nThe tables below are the comparison on bed 0 only, with bootstrap intervals over its "
+                  "cuttings (what `compare` without --beds reports); they do not hold the spread between beds.\n\n";
+    }
+    writeMetricTables(firsts, rep);
+    writeCaptureTable(firsts, rep);
+    writeLoadTables(firsts, rep);
     const Json& report = rep.json;
     const std::ostringstream& md = rep.md;
     writeFileAtomic(opt.outDir + "/compare.json", dumpJson(report) + "\n");
     writeFileAtomic(opt.outDir + "/compare.md", md.str());
 
     std::vector<std::string> args = {opt.outDir};
-    for (const Design& d : designs) {
+    for (const Design& d : firsts) {
         args.push_back(d.label);
         args.push_back(d.dir);
     }

@@ -45,6 +45,33 @@ uint64_t fnv1a(const std::string& s) {
     }
     return h;
 }
+
+/// The scene of realisation k > 0 of a bed scene: `extends:` it and re-seeds each fill group with
+/// seed + k. Written into the cache (beds/variants/), so its text, and with it the cache key, names the
+/// base scene's content through extends.
+std::string realisationScene(const std::string& bedScene, int k) {
+    const Scene bed = loadScene(bedScene, {});
+    std::string text = "# realisation " + std::to_string(k) + " of " + bedScene + " (written by rasp-dem)\n";
+    text += "extends: " + fs::absolute(bedScene).lexically_normal().string() + "\nset:\n";
+    int fills = 0;
+    for (size_t j = 0; j < bed.particles.size(); ++j) {
+        if (bed.particles[j].kind != ParticleGroupDef::Kind::Fill) continue;
+        text += "  particles." + std::to_string(j) + ".fill.seed: " + std::to_string(bed.particles[j].seed + uint64_t(k)) + "\n";
+        ++fills;
+    }
+    if (fills == 0)
+        throw InputError("realisation " + std::to_string(k) + " of bed scene '" + bedScene +
+                         "': the scene has no 'fill' group whose seed could make another bed");
+    char tag[32];
+    std::snprintf(tag, sizeof tag, "%08llx", static_cast<unsigned long long>(fnv1a(fs::absolute(bedScene).string()) & 0xffffffffULL));
+    ensureDirectory(bedCacheRoot());
+    ensureDirectory(bedCacheRoot() + "/beds");
+    ensureDirectory(bedCacheRoot() + "/beds/variants");
+    const std::string path = bedCacheRoot() + "/beds/variants/" + fs::path(bedScene).stem().string() + "-" + tag + "-r" +
+                             std::to_string(k) + ".yaml";
+    writeFileAtomic(path, text);
+    return path;
+}
 }  // namespace
 
 std::string bedCacheRoot() {
@@ -58,6 +85,10 @@ bool prepareBeds(Scene& scene, const BedRunner& run, bool quiet) {
     bool all = true;
     for (ParticleGroupDef& g : scene.particles) {
         if (g.bedScene.empty()) continue;
+        if (g.bedRealisation > 0) {
+            g.bedScene = realisationScene(g.bedScene, g.bedRealisation);
+            g.bedRealisation = 0;
+        }
         char key[32];
         std::snprintf(key, sizeof key, "%016llx",
                       static_cast<unsigned long long>(fnv1a(sceneSourceText(g.bedScene) + "\n" + gitVersion())));

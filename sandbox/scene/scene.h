@@ -80,6 +80,9 @@ struct ParticleGroupDef {
     /// File from a bed scene: the group is that scene's particles_final.csv, run once and cached
     /// (run_command.cpp, `prepareBeds`); `file` is filled in then. Path resolved relative to the scene.
     std::string bedScene;
+    /// Which random realisation of the bed scene: 0 is the scene as written; k > 0 re-seeds each of its
+    /// fill groups with seed + k (bed_cache.cpp), another bed with the same statistics (`compare --beds`).
+    int bedRealisation = 0;
     /// Tools whose swept volume is carved out of the group before the run: particles overlapping it are
     /// not created (cutters placed at depth in a pre-settled bed). For a rotating tool the swept volume
     /// is its bounding cylinder about the rotation axis; for any other tool, the tool itself.

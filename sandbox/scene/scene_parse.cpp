@@ -206,7 +206,7 @@ private:
                 g.kind = ParticleGroupDef::Kind::Fill;
                 parseFill(body, g);
             } else {
-                body.expectMap({"material", "path", "scene", "remove_inside"});
+                body.expectMap({"material", "path", "scene", "realisation", "remove_inside"});
                 g.kind = ParticleGroupDef::Kind::File;
                 if (body.exactlyOneOf({"path", "scene"}, "where the particles come from") == "path") {
                     const YamlNode path = body.at(
@@ -219,7 +219,10 @@ private:
                     g.bedScene = resolve(bed.asString());
                     if (const std::string why = unreadableReason(g.bedScene); !why.empty())
                         bed.fail("cannot read bed scene '" + g.bedScene + "': " + why);
+                    if (auto r = body.optionalInt("realisation", Range::atLeast(0))) g.bedRealisation = *r;
                 }
+                if (body.find("realisation") && g.bedScene.empty())
+                    body.at("realisation", "").fail("'realisation' selects another random fill of a bed scene: it needs 'scene', not 'path'");
                 if (auto carve = body.find("remove_inside")) {
                     carve->expectSequence();
                     for (const YamlNode& t : carve->items()) g.carveTools.push_back(reference(t, toolNames_, "tools"));

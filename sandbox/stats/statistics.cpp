@@ -1,5 +1,7 @@
 #include "sandbox/stats/statistics.h"
 
+#include <boost/math/distributions/students_t.hpp>
+
 #include <algorithm>
 #include <cmath>
 #include <sstream>
@@ -337,6 +339,16 @@ Interval bootstrapDifferenceCI(const std::vector<double>& a, const std::vector<d
         replications[static_cast<std::size_t>(r)] = diff;
     }
     return percentileInterval(replications, confidence);
+}
+
+}  // namespace rasp
+
+namespace rasp {
+
+double studentTQuantile(double p, double dof) {
+    if (!(p > 0 && p < 1)) throw InputError("studentTQuantile: p must lie in (0, 1), found " + std::to_string(p));
+    if (!(dof >= 1)) throw InputError("studentTQuantile: needs at least 1 degree of freedom, found " + std::to_string(dof));
+    return boost::math::quantile(boost::math::students_t_distribution<double>(dof), p);
 }
 
 }  // namespace rasp

@@ -208,3 +208,12 @@ private:
 };
 
 }  // namespace rasp
+
+namespace rasp {
+
+/// The p-quantile of Student's t distribution with dof ≥ 1 degrees of freedom (Boost.Math, to double
+/// precision): the half-width of a two-sided 95 % interval of a mean of n values is
+/// studentTQuantile(0.975, n − 1) s/√n (Student 1908).
+double studentTQuantile(double p, double dof);
+
+}  // namespace rasp

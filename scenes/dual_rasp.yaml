@@ -21,8 +21,9 @@ gravity: [0, 0, -9.81]
 neighbor_skin: 5.0e-4
 time:
   # Hertz contact time of a zirconia sphere struck by a tooth tip at 4.7 m/s (2000 rpm x 22 mm) is
-  # 4.8e-5 s; 25 steps per contact keep the drop-test restitution within 0.004 of the input
-  # (docs/dual-rasp.md, measured), and the step is 0.063 x the Rayleigh time.
+  # 4.8e-5 s; at 25 steps per contact a strike rebounds with the input restitution within 0.02 %
+  # (docs/physics.md, "Restitution at the contact's own step count"), and the step is 0.063 x the
+  # Rayleigh time.
   dt: 1.9e-6
   duration: 0.12
   impact_speed: 4.7

@@ -16,7 +16,8 @@ double clampedHertzRestitution(double zeta) {
     const double h = 1e-3;
     auto acc = [zeta](double x, double u) {
         if (x <= 0) return 0.0;
-        return -std::max(0.0, std::pow(x, 1.5) + zeta * std::pow(x, 0.25) * u);
+        const double s = std::sqrt(x);  // x^{3/2} = x sqrt(x), x^{1/4} = sqrt(sqrt(x)): 4x cheaper than pow
+        return -std::max(0.0, x * s + zeta * std::sqrt(s) * u);
     };
     double x = 0, u = 1;
     for (int k = 0; k < 10000000; ++k) {

@@ -175,3 +175,26 @@ TEST_CASE("a metrics window that ends after the run is an error naming the key")
         CHECK(msg.find("time.duration") != std::string::npos);
     }
 }
+
+TEST_CASE("a stated bias of the metrics travels with them into metrics.json; a malformed one names its key") {
+    const std::string dir = "build/test_out/flow_metrics_bias";
+    const std::string scene = writeScene(dir);
+    REQUIRE(run(scene, dir + "/a",
+                {"metrics.stated_bias=[{quantity: speed_mean, change: -0.3, interval: [-0.5, -0.1], unit: m/s, "
+                 "against: 'E = 5e8 Pa', source: docs/dual-rasp.md}]"},
+                false) == 0);
+    const rasp::Json j = rasp::readJsonFile(dir + "/a/metrics.json");
+    REQUIRE(j["stated_bias"].size() == 1);
+    CHECK(j["stated_bias"][0]["quantity"] == "speed_mean");
+    CHECK(j["stated_bias"][0]["change"].get<double>() == -0.3);
+    CHECK(j["stated_bias"][0]["interval"][1].get<double>() == -0.1);
+    CHECK(j["stated_bias"][0]["against"] == "E = 5e8 Pa");
+    try {
+        run(scene, dir + "/b", {"metrics.stated_bias=[{quantity: speed_mean, change: -0.3, unit: m/s}]"}, false);
+        FAIL("expected an error");
+    } catch (const std::exception& e) {
+        const std::string msg = e.what();
+        CHECK(msg.find("metrics.stated_bias.0") != std::string::npos);
+        CHECK(msg.find("against") != std::string::npos);
+    }
+}

@@ -384,6 +384,13 @@ Json FlowMetrics::report(const World& w, const std::string& sceneName) const {
     j["capture"] = captureJson(f, mass);
     j["landing"] = landingJson(w, def_, frame, left, points);
     j["loads"] = loadsJson(w);
+    // Measured biases the scene states (scene-format.md, metrics.stated_bias): with the numbers they qualify.
+    j["stated_bias"] = Json::array();
+    for (const StatedBias& b : def_.statedBias) {
+        Json e = {{"quantity", b.quantity}, {"change", b.change}, {"unit", b.unit}, {"against", b.against}, {"source", b.source}};
+        e["interval"] = b.interval ? Json::array({b.interval->first, b.interval->second}) : Json(nullptr);
+        j["stated_bias"].push_back(e);
+    }
     return j;
 }
 

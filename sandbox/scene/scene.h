@@ -191,8 +191,18 @@ struct ExperimentDef {
 /// The study's flow metrics (section 4): cuttings are detected where they cross a measurement surface
 /// (or exceed a speed), and their velocity is described by magnitude, elevation and azimuth in a frame.
 /// Computed by sandbox/output/flow_metrics.cpp, written to metrics.json and metrics.csv.
+/// A bias of the metrics that the scene's author measured and states (docs/dual-rasp.md, "How far the
+/// prediction can be trusted"), echoed in metrics.json so that the numbers never travel without it.
+struct StatedBias {
+    std::string quantity;  ///< a compare --beds quantity key, e.g. speed_mean, capture_count_fraction
+    double change = 0;     ///< the measured change in `unit` (what `against` would give minus this scene)
+    std::optional<std::pair<double, double>> interval;  ///< its 95 % interval, same unit
+    std::string unit, against, source;  ///< unit; the reference it was measured against; where
+};
+
 struct MetricsDef {
     bool enabled = false;
+    std::vector<StatedBias> statedBias;       ///< measured biases of this scene's metrics (optional)
     double windowStart = 0, windowStop = 0;   ///< cuttings are recorded in [start, stop] [s]
     Vec3 surfacePoint = Vec3::Zero();         ///< a point of the measurement plane [m]
     Vec3 surfaceNormal = Vec3::UnitZ();       ///< crossing direction (unit)

@@ -522,7 +522,7 @@ private:
 
     void parseMetrics(const YamlNode& n) {
         n.expectMap({"window", "surface", "speed_threshold", "frame", "histogram_bins", "ranges", "cup",
-                     "ground_height", "arm_tools", "load_bin"});
+                     "ground_height", "arm_tools", "load_bin", "stated_bias"});
         MetricsDef& m = scene_.metrics;
         m.enabled = true;
         const YamlNode win = n.at("window", "measurement window {start, stop} [s]");
@@ -565,6 +565,24 @@ private:
             for (const YamlNode& t : a->items()) m.armTools.push_back(reference(t, toolNames_, "tools"));
         }
         m.loadBin = n.optionalDouble("load_bin", Range::positive()).value_or(m.loadBin);
+        if (auto b = n.find("stated_bias")) {
+            b->expectSequence();
+            for (const YamlNode& e : b->items()) {
+                e.expectMap({"quantity", "change", "interval", "unit", "against", "source"});
+                StatedBias sb;
+                sb.quantity = e.requireString("quantity", "the metric it concerns, a compare --beds quantity key");
+                sb.change = e.requireDouble("change", "the measured change of the metric, in `unit`");
+                if (auto iv = e.find("interval")) {
+                    const std::vector<YamlNode> lohi = iv->items();
+                    if (lohi.size() != 2) iv->failExpected("[lo, hi], the change's 95 % interval");
+                    sb.interval = std::make_pair(lohi[0].asDouble(), lohi[1].asDouble());
+                }
+                sb.unit = e.requireString("unit", "unit of change and interval, e.g. m/s, deg, pp");
+                sb.against = e.requireString("against", "the reference the change was measured against");
+                sb.source = e.requireString("source", "where the measurement is documented");
+                m.statedBias.push_back(sb);
+            }
+        }
     }
 
     void parseCameras(const YamlNode& n) { scene_.cameras = parseCameraList(n, scene_.time.dt, toolNames_); }

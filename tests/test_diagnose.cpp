@@ -94,7 +94,7 @@ TEST_CASE("drop simulator matches an independent RK4 truth in flight with drag, 
     CHECK(eOut == doctest::Approx(0.9 * rasp::thorntonRestitution(b.impactSpeeds[0], 0.02)).epsilon(1e-3));
 }
 
-TEST_CASE("verdict rule: none, a winner, Occam between nested candidates, ambiguity") {
+TEST_CASE("verdict rule: none, a winner, Occam, ambiguous, residual misfit, unexplained") {
     rasp::CandidateScore base{"baseline", 0, 2000, 1000, 1200, 1000};
     // consistent baseline: none, whatever the candidates say
     CHECK(rasp::decideVerdict(base, {{"a", 1, 990, 1000, 1000, 999}}, 1010, 1000).cause == "none");
@@ -104,12 +104,34 @@ TEST_CASE("verdict rule: none, a winner, Occam between nested candidates, ambigu
     // nested: a 2-parameter candidate within the margin of the 1-parameter one loses to it
     const std::vector<rasp::CandidateScore> nested = {{"a", 1, 990, 1000, 1000, 999}, {"c", 2, 985, 1000, 1000, 998}};
     CHECK(rasp::decideVerdict(base, nested, 3200, 2000).cause == "a");
-    // two 1-parameter candidates the data cannot tell apart
-    const std::vector<rasp::CandidateScore> amb = {{"a", 1, 990, 1000, 1000, 999}, {"b", 1, 995, 1000, 1000, 999}};
-    CHECK(rasp::decideVerdict(base, amb, 3200, 2000).cause == "unexplained");
-    // best candidate inconsistent on held-out data
+    // two 1-parameter candidates the data cannot tell apart, both explaining the held-out data: ambiguous,
+    // reported together (lowest BIC first)
+    const std::vector<rasp::CandidateScore> amb = {{"a", 1, 995, 1000, 1000, 999}, {"b", 1, 990, 1000, 1000, 999}};
+    const rasp::Verdict va = rasp::decideVerdict(base, amb, 3200, 2000);
+    CHECK(va.cause == "ambiguous");
+    CHECK(va.tied == std::vector<int>{1, 0});
+    CHECK(va.winner == -1);
+    // tied on training data, but only one explains the held-out data: the held-out test separates them
+    const std::vector<rasp::CandidateScore> ambBad = {{"a", 1, 990, 1000, 1000, 999}, {"b", 1, 995, 1000, 1190, 999}};
+    CHECK(rasp::decideVerdict(base, ambBad, 3200, 2000).cause == "a");
+    // best candidate inconsistent on held-out data and removing little of the excess (1200 − 1000 = 200
+    // → 1190 − 999 = 191: 4.5 %)
     const std::vector<rasp::CandidateScore> bad = {{"a", 1, 990, 1000, 1190, 999}};
     CHECK(rasp::decideVerdict(base, bad, 3200, 2000).cause == "unexplained");
+    // no BIC gain above the margin: unexplained whatever the held-out data say
+    const std::vector<rasp::CandidateScore> weak = {{"a", 1, 1985, 1000, 1000, 999}};
+    CHECK(rasp::decideVerdict(base, weak, 3200, 2000).cause == "unexplained");
+    // many samples, a nearly-right model: held-out chi2/dof 2.0 fails the exact test, but the baseline's
+    // held-out excess (2e6 − 45000) is 97.7 % removed ((90000 − 45000)/(1.955e6)): named, with a residual misfit
+    const rasp::CandidateScore big{"baseline", 0, 2e6, 90000, 2e6, 45000};
+    const std::vector<rasp::CandidateScore> near = {{"a", 1, 90000, 90000, 90000, 44999}};
+    const rasp::Verdict vn = rasp::decideVerdict(big, near, 4e6, 90000);
+    CHECK(vn.cause == "a");
+    CHECK(vn.residualMisfit);
+    CHECK(rasp::shareOfExcessRemoved(big, near[0]) == doctest::Approx(1 - 45001.0 / 1955000.0).epsilon(1e-12));
+    // the same but removing only 80 % of the excess: not named
+    const std::vector<rasp::CandidateScore> part = {{"a", 1, 436000, 90000, 436000, 44999}};
+    CHECK(rasp::decideVerdict(big, part, 4e6, 90000).cause == "unexplained");
     // chi2 quantile vs the tabulated χ²_0.999(100) = 149.45 (Abramowitz & Stegun 26.8)
     CHECK(rasp::chi2Quantile(100, 0.999) == doctest::Approx(149.45).epsilon(0.005));
 }
@@ -299,6 +321,27 @@ TEST_CASE("diagnose drop_test: an effect outside the vocabulary gives unexplaine
         INFO("trial " << trial << ": " << d["verdict_reason"].get<std::string>());
         CHECK(d["verdict"].get<std::string>() == "unexplained");
     }
+}
+
+TEST_CASE("diagnose drop_test: a right cause with a small remaining effect is named with its residual misfit" *
+          doctest::skip(rasp::test::quickMode())) {
+    // Failure class 1 of issue 20: a restitution offset (e = 0.55 against the scene's 0.65) plus a small
+    // sideways acceleration no candidate has. The data are the independent RK4 truth (tools/drop_truth.h,
+    // not the DEM). restitution_offset removes nearly all of the baseline's held-out excess misfit but an
+    // exact χ² test fails on the x drift; the verdict names it with residual_misfit, not `unexplained`.
+    rasp::truth::DropTruth p;
+    p.restitution = 0.55;
+    p.extraAx = 0.004;  // ½ a t² = 0.25 mm (12 σ) after 0.35 s: far above the noise, far below the bounce misfit
+    const rasp::Json d = diagnoseTruth(p, 15, "residual");
+    INFO(d["verdict_reason"].get<std::string>());
+    CHECK(d["verdict"].get<std::string>() == "restitution_offset");
+    const rasp::Json& rm = d["residual_misfit"];
+    CHECK_FALSE(rm["within_noise"].get<bool>());
+    CHECK(rm["heldout_chi2_per_dof"].get<double>() > 1.1);
+    CHECK(rm["share_of_excess_removed"].get<double>() >= rasp::kExcessRemovedThreshold);
+    // e recovered within 0.005, as for the clean offset above (the x drift does not bias z)
+    CHECK(candidate(d, "restitution_offset")["parameters"]["restitution"].get<double>() == doctest::Approx(0.55).epsilon(0.01));
+    requireGain(d);
 }
 
 TEST_CASE("diagnose command writes diagnosis.json with the documented fields, diagnosis.md and the plots") {

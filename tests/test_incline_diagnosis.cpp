@@ -5,6 +5,7 @@
 // held-out gain; clean data give none, an effect outside the vocabulary gives unexplained.
 #include <doctest/doctest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <fstream>
 #include <random>
@@ -251,17 +252,39 @@ TEST_CASE("diagnose incline: hidden cohesion is told from a friction offset by s
     requireGain(d);
 }
 
-TEST_CASE("diagnose incline: cohesion from one sled mass is not identifiable and is not named") {
+TEST_CASE("diagnose incline: cohesion from one sled mass is ambiguous with a friction offset, and says what would separate them") {
     if (rasp::test::quickMode()) return;
-    // tan θ = μ (1 + F_c / (m g cos θ)): with one mass, a friction offset explains the same angles.
+    // tan θ = μ (1 + F_c / (m g cos θ)): with one mass, a friction offset explains the same angles. The
+    // data come from the rigid-block truth (tools/incline_truth.h, not the DEM), so both candidates fit
+    // them only as well as the DEM reproduces that truth (0.005°, the simulator test above).
     const double m0 = sledMass();
     incline_truth::Truth T;
     T.eStar = eStarStudy();
     T.cohesion = 4e4;
     const rasp::Json d = diagnose(kSled, incline_truth::angleCsv(T, std::vector<double>(10, m0), false, 0.1, 33), "noise_deg: 0.1", "coh1");
-    INFO(d["verdict_reason"].get<std::string>());
-    CHECK(d["verdict"].get<std::string>() != "cohesion");
-    CHECK(d["verdict"].get<std::string>() != "none");
+    INFO(d.dump(1));
+    REQUIRE(d["verdict"].get<std::string>() == "ambiguous");
+    const rasp::Json& a = d["ambiguous"];
+    std::vector<std::string> causes;
+    for (const rasp::Json& c : a["candidates"]) causes.push_back(c["cause"].get<std::string>());
+    CHECK(std::find(causes.begin(), causes.end(), "cohesion") != causes.end());
+    CHECK(std::find(causes.begin(), causes.end(), "friction_offset") != causes.end());
+    for (const rasp::Json& c : a["candidates"]) {
+        CHECK(!c["parameters"].empty());
+        if (c["cause"] == "cohesion") {
+            // The Bond number of the truth's pull: F_c/W per contact from the rigid-block truth's Hertz balance
+            // (incline_truth::cohesionForce is the whole sled's pull), within 5 % (the fitted k_c's error).
+            const double bond = incline_truth::cohesionForce(T, m0, 0) / (m0 * 9.81);
+            CHECK(c["plausibility"]["values"]["bond_number"].get<double>() == doctest::Approx(bond).epsilon(0.05));
+            CHECK(c["plausibility"]["plausible"].is_boolean());
+        }
+        if (c["cause"] == "friction_offset") CHECK(c["plausibility"]["plausible"].get<bool>());
+    }
+    // The separating measurement: angles at a second sled mass.
+    bool mass = false;
+    for (const rasp::Json& m : a["discriminating_measurement"])
+        mass |= m["measurement"].get<std::string>().find("second body mass") != std::string::npos;
+    CHECK(mass);
 }
 
 TEST_CASE("diagnose incline: a hidden rolling resistance is found from a rolling sphere's angles") {

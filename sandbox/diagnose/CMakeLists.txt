@@ -2,6 +2,7 @@
 # Layer rules: docs/architecture.md. Sources listed by hand, no globs.
 add_library(rasp_diagnose STATIC
   diagnose_command.cpp
+  diagnosis_decision.cpp
   diagnosis_driver.cpp
   diagnosis_kinds.cpp
   diagnosis_report.cpp
@@ -12,7 +13,9 @@ add_library(rasp_diagnose STATIC
   incline_diagnosis.cpp
   incline_simulator.cpp
   measurement.cpp
+  plausibility.cpp
   diagnose_command.h
+  diagnosis_decision.h
   diagnosis_driver.h
   diagnosis_kind.h
   diagnosis_report.h
@@ -22,5 +25,6 @@ add_library(rasp_diagnose STATIC
   flow_diagnosis.h
   incline_simulator.h
   measurement.h
+  plausibility.h
 )
 target_link_libraries(rasp_diagnose PUBLIC rasp_engine rasp_output rasp_stats)

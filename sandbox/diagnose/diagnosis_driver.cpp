@@ -9,6 +9,7 @@
 #include <thread>
 
 #include "sandbox/core/errors.h"
+#include "sandbox/diagnose/diagnosis_decision.h"
 #include "sandbox/diagnose/diagnosis_report.h"
 
 namespace rasp {
@@ -79,8 +80,6 @@ CandidateScore baselineScore(const SeriesFits& base, const Split& s, const Count
     return b;
 }
 
-using Chi2Function = std::function<double(const std::vector<double>&)>;
-
 Minimum minimise(const Chi2Function& chi2, const std::vector<SearchAxis>& axes) {
     if (axes.size() == 1)
         return minimize1D([&](double u) { return chi2({u}); }, axes[0].lo, axes[0].hi, kGrid1D, axes[0].tolerance);
@@ -113,6 +112,7 @@ FittedCandidate fitCandidate(DiagnosisProblem& p, int c, const Candidate& cand, 
     for (size_t j = 0; j < cand.axes.size(); ++j)
         F.atBound |= F.best.u[j] - steps[j] < cand.axes[j].lo || F.best.u[j] + steps[j] > cand.axes[j].hi;
     for (const ReportedValue& v : F.parameters) F.atBound |= v.atBound;
+    fillIntervals(p, c, cand, chi2, F);
     F.heldout = p.fit({c, F.best.u}, s.heldout);
     F.score.cause = cand.cause;
     F.score.parameters = int(cand.axes.size());
@@ -133,11 +133,16 @@ Json sigmaJson(double sigma, bool atBound) {
 
 std::string parameterText(const FittedCandidate& F) {
     std::string s;
-    for (const ReportedValue& v : F.parameters) {
+    for (size_t i = 0; i < F.parameters.size(); ++i) {
+        const ReportedValue& v = F.parameters[i];
+        const ValueInterval& iv = F.intervals[i];
         if (!v.fitted) continue;
         char b[160];
         if (std::isfinite(v.sigma))
             std::snprintf(b, sizeof b, "%s%s = %.6g ± %.2g", s.empty() ? "" : ", ", v.name.c_str(), v.value, v.sigma);
+        else if (std::isfinite(iv.lo))
+            std::snprintf(b, sizeof b, "%s%s = %.6g (%s1σ interval [%.4g, %.4g])", s.empty() ? "" : ", ", v.name.c_str(),
+                          v.value, F.atBound ? "at bound, " : "", iv.lo, iv.hi);
         else
             std::snprintf(b, sizeof b, "%s%s = %.6g (%s)", s.empty() ? "" : ", ", v.name.c_str(), v.value,
                           F.atBound ? "at bound" : "no sigma");
@@ -173,6 +178,16 @@ Json candidateJson(const Candidate& c, const FittedCandidate& F, const Candidate
     }
     j["parameters"] = p;
     j["uncertainty_1sigma"] = ps;
+    Json iv = Json::object(), ivNote = Json::object();
+    for (size_t i = 0; i < F.parameters.size(); ++i)
+        if (F.parameters[i].fitted && std::isfinite(F.intervals[i].lo)) {
+            iv[F.parameters[i].name] = Json::array({F.intervals[i].lo, F.intervals[i].hi});
+            ivNote[F.parameters[i].name] = F.intervals[i].note;
+        }
+    if (!iv.empty()) {
+        j["interval_1sigma"] = iv;
+        j["interval_note"] = ivNote;
+    }
     if (const std::string note = uncertaintyNote(F); !note.empty()) j["uncertainty_note"] = note;
     double sse = 0, n = 0;
     for (const auto& f : F.heldout) {
@@ -185,6 +200,7 @@ Json candidateJson(const Candidate& c, const FittedCandidate& F, const Candidate
     j["delta_bic_vs_baseline"] = base.bic() - F.score.bic();
     j["heldout_rmse"] = std::sqrt(sse / n);
     j["heldout_chi2_per_dof"] = F.score.chi2Test / F.score.dofTest;
+    j["share_of_excess_removed"] = shareOfExcessRemoved(base, F.score);
     j["simulator_evaluations"] = F.best.evaluations;
     j["fit_wall_time_s"] = F.wallTime;
     return j;
@@ -222,6 +238,8 @@ Json assemble(const DiagnosisKind& kind, DiagnosisProblem& p, const DiagnosisRes
     Json cands = Json::array();
     for (size_t c = 0; c < r.fitted.size(); ++c) cands.push_back(candidateJson(r.candidates[c], r.fitted[c], base));
     out["candidates"] = cands;
+    if (r.verdict.winner >= 0) out["residual_misfit"] = residualMisfitJson(base, r.fitted[size_t(r.verdict.winner)].score);
+    if (!r.verdict.tied.empty()) out["ambiguous"] = ambiguousJson(kind, p, r, base);
     merge(out, k.afterCandidates);
     const std::string model = r.extended >= 0 ? r.candidates[size_t(r.extended)].cause : std::string("baseline");
     out["gain"] = gainJson(gainOf(r, s), model, s.resamples, kind.seriesNoun);
@@ -256,9 +274,12 @@ Json diagnose(const DiagnosisKind& kind, const Measurement& m, const DiagnoseSet
     std::vector<CandidateScore> scores;
     for (const FittedCandidate& F : r.fitted) scores.push_back(F.score);
     r.verdict = decideVerdict(base, scores, sumChi2(r.baseline), n.dofAll);
-    // The extended model: the winner, or for `unexplained` the lowest-BIC candidate (for information);
-    // `none` has none.
-    r.extended = r.verdict.winner >= 0 ? r.verdict.winner : (r.verdict.cause == "unexplained" ? r.verdict.best : -1);
+    // The extended model: the winner; for `ambiguous` the lowest-BIC of the tied candidates, for
+    // `unexplained` the lowest-BIC candidate (for information); `none` has none.
+    r.extended = r.verdict.winner >= 0       ? r.verdict.winner
+                 : !r.verdict.tied.empty()   ? r.verdict.tied.front()
+                 : r.verdict.cause == "unexplained" ? r.verdict.best
+                                                    : -1;
     r.extendedAll = r.extended >= 0 ? p->fit({r.extended, r.fitted[size_t(r.extended)].best.u}, all) : r.baseline;
     Json out = assemble(kind, *p, r, base, n, s);
     out["wall_time_s"] = secondsSince(wall0);

@@ -12,6 +12,7 @@
 // Adding a kind: one .cpp file that defines `const DiagnosisKind& someKind()` and its problem class,
 // plus its line in diagnosis_kinds.cpp (and the file in this folder's CMakeLists.txt source list).
 #include <functional>
+#include <limits>
 #include <memory>
 #include <string>
 #include <utility>
@@ -60,6 +61,29 @@ struct ReportedValue {
     bool atBound = false;        ///< the value sits at a bound of its range (e_0 capped at 1), where σ may not exist
 };
 
+/// Where a fitted value has no σ: its 1σ interval from Δχ² scans along each search axis
+/// (diagnosis_decision.h); one-sided when the value is at one of its ends.
+struct ValueInterval {
+    double lo = std::numeric_limits<double>::quiet_NaN();  ///< NaN: the value has a σ instead
+    double hi = std::numeric_limits<double>::quiet_NaN();
+    std::string note;            ///< how the interval was found, and whether the data bound it
+};
+
+/// Whether a candidate's fitted values are physically plausible for the stated particles and materials
+/// (reported for `ambiguous` verdicts, where the data alone cannot separate the candidates).
+struct Plausibility {
+    enum class Status { Plausible, Implausible, NoCriterion };
+    Status status = Status::NoCriterion;
+    std::string criterion;       ///< the test and its source, one sentence
+    Json values = Json::object();  ///< the numbers it compared (e.g. the Bond number and its bound)
+};
+
+/// A measurement that separates two causes of one kind (docs/diagnose.md, the kinds' tables).
+struct Separation {
+    std::string a, b;            ///< the two causes (either order)
+    std::string measurement;     ///< what to measure, and why it separates them
+};
+
 /// Fit of one model to one series (a drop, a track, a trial) with that series' nuisance parameters
 /// profiled out. A kind derives from it to keep what its plots need (trajectories, time offsets).
 struct SeriesFit {
@@ -89,6 +113,7 @@ struct FittedCandidate {
     CurvatureSigmas sigmaU;                ///< 1σ of each u, or why there is none
     bool atBound = false;                  ///< a value at its bound, or the curvature's stencil crosses the box
     std::vector<ReportedValue> parameters;
+    std::vector<ValueInterval> intervals;  ///< one per parameter (diagnosis_decision.h fillIntervals)
     SeriesFits heldout;                    ///< the held-out series at u
     CandidateScore score;
     double dofTrain = 0;                   ///< training residuals − nuisances − fitted parameters
@@ -141,6 +166,8 @@ public:
     virtual int threads() const = 0;                    ///< worker threads, for diagnosis.json
 
     virtual KindReport report(const DiagnosisResults& r) = 0;
+    /// The plausibility of candidate c with the fitted values `values` (its parameters()).
+    virtual Plausibility plausibility(int c, const std::vector<ReportedValue>& values) const = 0;
 };
 
 /// A kind of measurement: the registry's entry (diagnosis_kinds.cpp).
@@ -153,6 +180,8 @@ struct DiagnosisKind {
     /// diagnosis.md: a paragraph after the baseline's (empty: none), and the plots (alt text, PNG file).
     std::function<std::string(const Json& diagnosis)> markdownNotes;
     std::vector<std::pair<std::string, std::string>> plots;
+    /// For `ambiguous`: the measurement that separates each pair of this kind's causes.
+    std::vector<Separation> separations;
 };
 
 /// The registered kind `name`, or nullptr.

@@ -1,5 +1,7 @@
 #include "sandbox/diagnose/diagnosis_report.h"
 
+#include "sandbox/diagnose/diagnosis_decision.h"
+
 #include <cmath>
 #include <cstdio>
 #include <sstream>
@@ -24,6 +26,7 @@ std::string diagnosisMarkdown(const Json& d, const DiagnosisKind& kind) {
     o << "Measurement `" << d["measurement"].get<std::string>() << "`, baseline scene `" << d["scene"].get<std::string>()
       << "`, data `" << d["data"].get<std::string>() << "`.\n\n";
     o << "**Verdict: `" << d["verdict"].get<std::string>() << "`** — " << d["verdict_reason"].get<std::string>() << ".\n\n";
+    o << decisionSentence(d);
     // Residual unit: µm for tracked positions; degrees for incline angle data (kind incline).
     const bool deg = d.contains("residual_unit") && d["residual_unit"].get<std::string>() == "deg";
     const double scale = deg ? 1.0 : 1e6;
@@ -52,8 +55,14 @@ std::string diagnosisMarkdown(const Json& d, const DiagnosisKind& kind) {
         for (const auto& [k, v] : c["parameters"].items()) {
             if (!ps.empty()) ps += ", ";
             ps += k + " = " + fmt(v.get<double>());
+            const Json* iv = findMember(c, "interval_1sigma");
+            const Json* range = iv ? findMember(*iv, k) : nullptr;
             if (const Json* s = findMember(c["uncertainty_1sigma"], k))
-                ps += s->is_number() ? " ± " + fmt(s->get<double>(), "%.2g") : s->is_string() ? " (at bound)" : " (no σ)";
+                ps += s->is_number() ? " ± " + fmt(s->get<double>(), "%.2g")
+                      : range        ? std::string(s->is_string() ? " (at bound;" : " (no σ;") + " 1σ interval [" +
+                                    fmt((*range)[0].get<double>()) + ", " + fmt((*range)[1].get<double>()) + "])"
+                      : s->is_string() ? " (at bound)"
+                                       : " (no σ)";
         }
         o << "| " << c["cause"].get<std::string>() << " | " << ps << " | " << fmt(c["train_chi2_per_dof"].get<double>(), "%.3f")
           << " | " << fmt(c["delta_bic_vs_baseline"].get<double>(), "%.1f") << " | "

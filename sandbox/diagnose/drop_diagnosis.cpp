@@ -11,6 +11,7 @@
 #include "sandbox/diagnose/diagnosis_driver.h"
 #include "sandbox/diagnose/diagnosis_report.h"
 #include "sandbox/diagnose/drop_simulator.h"
+#include "sandbox/diagnose/plausibility.h"
 #include "sandbox/scene/scene.h"
 #include "sandbox/stats/statistics.h"
 
@@ -65,6 +66,9 @@ public:
                                           const std::vector<double>& sigmaU) const override;
     int threads() const override { return sim_.threads(); }
     KindReport report(const DiagnosisResults& r) override;
+    Plausibility plausibility(int c, const std::vector<ReportedValue>& values) const override {
+        return standardPlausibility(defs_[size_t(c)].info.cause, values);
+    }
 
 private:
     void prepareBaseline();
@@ -353,7 +357,16 @@ const DiagnosisKind& dropTestKind() {
         nullptr,
         {{"data vs models", "diagnosis_tracks.png"},
          {"residuals", "diagnosis_residuals.png"},
-         {"restitution vs impact speed", "diagnosis_restitution.png"}}};
+         {"restitution vs impact speed", "diagnosis_restitution.png"}},
+        {{"restitution_offset", "velocity_dependent_restitution",
+          "drops from several release heights spanning the impact speeds around the fitted yield velocity: Thornton's "
+          "e falls as v^-1/4 above v_y, a constant offset does not"},
+         {"restitution_offset", "air_drag",
+          "the fall before the first impact from a taller release (or at a higher camera rate): drag slows the flight "
+          "before any contact, restitution acts only at impacts"},
+         {"velocity_dependent_restitution", "air_drag",
+          "the fall before the first impact from a taller release: drag slows the flight before any contact, a "
+          "restitution law acts only at impacts"}}};
     return kind;
 }
 

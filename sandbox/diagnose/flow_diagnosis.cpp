@@ -16,6 +16,7 @@
 #include "sandbox/diagnose/diagnosis_driver.h"
 #include "sandbox/diagnose/diagnosis_report.h"
 #include "sandbox/diagnose/flight_simulator.h"
+#include "sandbox/diagnose/plausibility.h"
 #include "sandbox/engine/fluid_drag.h"
 #include "sandbox/scene/scene.h"
 #include "sandbox/stats/statistics.h"
@@ -142,6 +143,9 @@ public:
                                           const std::vector<double>& sigmaU) const override;
     int threads() const override { return threads_; }
     KindReport report(const DiagnosisResults& r) override;
+    Plausibility plausibility(int /*c*/, const std::vector<ReportedValue>& values) const override {
+        return standardPlausibility("air_drag", values);
+    }
 
 private:
     size_t dims() const { return obs_.axes.size(); }
@@ -505,7 +509,8 @@ const DiagnosisKind& flowTracksKind() {
         flowMarkdownNotes,
         {{"data vs models", "diagnosis_tracks.png"},
          {"residuals", "diagnosis_residuals.png"},
-         {"deceleration along the velocity vs speed squared", "diagnosis_deceleration.png"}}};
+         {"deceleration along the velocity vs speed squared", "diagnosis_deceleration.png"}},
+        {}};  // one candidate: never ambiguous
     return kind;
 }
 

@@ -16,6 +16,7 @@
 #include "sandbox/diagnose/diagnosis_report.h"
 #include "sandbox/diagnose/drop_diagnosis.h"  // estimateNoiseFromSecondDifferences
 #include "sandbox/diagnose/incline_simulator.h"
+#include "sandbox/diagnose/plausibility.h"
 #include "sandbox/scene/scene.h"
 #include "sandbox/stats/statistics.h"
 
@@ -71,12 +72,14 @@ public:
     int candidateThreads() const override { return masses_.size() == 1 ? threads_ : 1; }
     int threads() const override { return threads_; }
     KindReport report(const DiagnosisResults& r) override;
+    Plausibility plausibility(int c, const std::vector<ReportedValue>& values) const override;
 
 private:
     void findConditions();
     void settleNoise();
     void estimateNumericalError();
     double cohesionScale() const;
+    double contactModulus() const;
     std::vector<InclineRun> runs(const InclineModel& model, double step) const;
     std::vector<TrialFit> fitTrials(const std::vector<InclineRun>& runs, const std::vector<size_t>& which) const;
     TrialFit fitSlide(size_t i, const InclineRun& r) const;
@@ -294,18 +297,39 @@ Split InclineProblem::split() const {
 /// contact (Hertz: δ_0 = (3 W_c / (4 E* sqrt(R)))^{2/3}, F_c = k_c π R δ_0).
 double InclineProblem::cohesionScale() const {
     const ClumpDef& body = scene_.clumps[0];
-    const MaterialDef* ma = nullptr;
-    const MaterialDef* mb = nullptr;
-    for (const MaterialDef& mat : scene_.materials) {
-        if (mat.name == body.material) ma = &mat;
-        if (mat.name == scene_.tools[0].material) mb = &mat;
-    }
-    const double eStar = 1.0 / ((1 - ma->poissonRatio * ma->poissonRatio) / ma->youngsModulus +
-                                (1 - mb->poissonRatio * mb->poissonRatio) / mb->youngsModulus);
+    const double eStar = contactModulus();
     const double r = body.spheres[0].radius;
     const double wc = sim_.sceneMass() * scene_.gravity.norm() / double(body.spheres.size());
     const double d0 = std::pow(3 * wc / (4 * eStar * std::sqrt(r)), 2.0 / 3.0);
     return wc / (kPi * r * d0);
+}
+
+/// E* of the body–plate pair (Hertz: 1/E* = (1 − ν_a²)/E_a + (1 − ν_b²)/E_b).
+double InclineProblem::contactModulus() const {
+    const MaterialDef* ma = nullptr;
+    const MaterialDef* mb = nullptr;
+    for (const MaterialDef& mat : scene_.materials) {
+        if (mat.name == scene_.clumps[0].material) ma = &mat;
+        if (mat.name == scene_.tools[0].material) mb = &mat;
+    }
+    return 1.0 / ((1 - ma->poissonRatio * ma->poissonRatio) / ma->youngsModulus +
+                  (1 - mb->poissonRatio * mb->poissonRatio) / mb->youngsModulus);
+}
+
+/// Cohesion's Bond number at the scene's body mass: the pull k_c π R δ at the rest overlap of the
+/// Hertz balance with the pull, 4/3 E* √R δ^{3/2} = W_c + k_c π R δ (docs/diagnose.md, "Cohesion";
+/// solved by fixed-point iteration, which converges while the pull's slope is below the Hertz
+/// spring's), over the weight per contact W_c; the others by their standard test.
+Plausibility InclineProblem::plausibility(int c, const std::vector<ReportedValue>& values) const {
+    const InclineCandidate& d = defs_[size_t(c)];
+    if (d.info.cause != "cohesion") return standardPlausibility(d.info.cause, values);
+    const double kc = values.front().value;
+    const double r = scene_.clumps[0].spheres[0].radius;
+    const double wc = sim_.sceneMass() * scene_.gravity.norm() / double(scene_.clumps[0].spheres.size());
+    const double eStar = contactModulus();
+    double delta = std::pow(3 * wc / (4 * eStar * std::sqrt(r)), 2.0 / 3.0);
+    for (int k = 0; k < 200; ++k) delta = std::pow(3 * (wc + kc * kPi * r * delta) / (4 * eStar * std::sqrt(r)), 2.0 / 3.0);
+    return cohesionPlausibility(kc * kPi * r * delta, wc, r);
 }
 
 std::vector<Candidate> InclineProblem::candidates(const Split& /*split*/) {
@@ -435,7 +459,22 @@ const DiagnosisKind& inclineKind() {
         DataFormat{{{"trial", "angle_deg"}, {"trial", "angle_deg", "sled_mass_kg"}, {"trial", "t", "s"}}, 1.0, 600.0, true},
         [](const Measurement& m) { return std::make_unique<InclineProblem>(m); },
         nullptr,
-        {{"data vs models", "diagnosis_incline.png"}, {"residuals", "diagnosis_residuals.png"}}};
+        {{"data vs models", "diagnosis_incline.png"}, {"residuals", "diagnosis_residuals.png"}},
+        {{"friction_offset", "cohesion",
+          "onset angles at a second body mass (a sled loaded to about 2x or 0.5x its mass): cohesion raises tan(theta) "
+          "by F_c/N, which falls as N^(-1/3), a friction offset raises it alike for every mass"},
+         {"rolling_resistance", "cohesion",
+          "onset angles at a second body mass (a denser sphere of the same size): cohesion's rise falls with the load, "
+          "rolling resistance's tan(theta) = mu_r does not"},
+         {"friction_offset", "rolling_resistance",
+          "onset angles of a body that cannot roll (a three-sphere sled of the same materials): a friction offset "
+          "moves its angle, rolling resistance does not"},
+         {"friction_offset", "kinetic_friction",
+          "the slide s(t) after the onset (trial,t,s at >= 250 fps): kinetic friction sets the acceleration "
+          "g cos(theta) (mu_s - mu_k) at the onset, the static friction only the onset angle"},
+         {"kinetic_friction", "cohesion",
+          "onset angles at a second body mass, and the slide s(t): cohesion moves the onset with the load, kinetic "
+          "friction the acceleration after it"}}};
     return kind;
 }
 

@@ -190,13 +190,41 @@ CurvatureSigmas sigmasFromHessian(const std::vector<std::vector<double>>& H, dou
 
 double CandidateScore::bic() const { return chi2Train + parameters * std::log(std::max(nTrain, 1.0)); }
 
+double shareOfExcessRemoved(const CandidateScore& base, const CandidateScore& c) {
+    const double excessBase = base.heldoutExcess();
+    if (!(excessBase > 0)) return 0.0;
+    return std::min(1.0, 1.0 - c.heldoutExcess() / excessBase);
+}
+
+namespace {
+
+/// Test (3)/(3') of the rule: the candidate explains the held-out data exactly, or removes most of the
+/// baseline's excess there; either way it must predict them better than the baseline.
+struct HeldOutTest {
+    bool exact = false, mostRemoved = false, better = false;
+    double quantile = 0, share = 0;
+    bool explains() const { return better && (exact || mostRemoved); }
+};
+
+HeldOutTest heldOutTest(const CandidateScore& base, const CandidateScore& c) {
+    HeldOutTest t;
+    t.quantile = chi2Quantile(std::max(1.0, c.dofTest), kConsistencyQuantile);
+    t.exact = c.chi2Test <= t.quantile;
+    t.share = shareOfExcessRemoved(base, c);
+    t.mostRemoved = t.share >= kExcessRemovedThreshold;
+    t.better = c.chi2Test < base.chi2Test;
+    return t;
+}
+
+}  // namespace
+
 Verdict decideVerdict(const CandidateScore& base, const std::vector<CandidateScore>& cands, double chi2All,
                       double dofAll) {
     Verdict v;
     const double q = chi2Quantile(dofAll, kConsistencyQuantile);
     for (size_t i = 0; i < cands.size(); ++i)
         if (v.best < 0 || cands[i].bic() < cands[size_t(v.best)].bic()) v.best = int(i);
-    char buf[400];
+    char buf[600];
     if (chi2All <= q) {
         std::snprintf(buf, sizeof buf,
                       "baseline chi2 = %.1f over %.0f degrees of freedom is below the 0.999 quantile %.1f: the data "
@@ -209,48 +237,76 @@ Verdict decideVerdict(const CandidateScore& base, const std::vector<CandidateSco
     v.cause = "unexplained";
     if (v.best < 0) { v.reason = "the baseline disagrees with the data and there are no candidates"; return v; }
     const double bestBic = cands[size_t(v.best)].bic();
-    // Candidates the data cannot distinguish from the best; the simplest of them, if unique, is the winner.
-    int minK = 1 << 30, w = -1, nMin = 0;
-    for (size_t i = 0; i < cands.size(); ++i) {
-        if (cands[i].bic() >= bestBic + kBicMargin) continue;
-        if (cands[i].parameters < minK) { minK = cands[i].parameters; w = int(i); nMin = 1; }
-        else if (cands[i].parameters == minK) ++nMin;
-    }
-    if (nMin > 1) {
-        std::snprintf(buf, sizeof buf, "%d candidates with %d parameters are within dBIC < %.0f of each other: the data "
-                      "cannot tell them apart", nMin, minK, kBicMargin);
-        v.reason = buf;
-        return v;
-    }
-    const CandidateScore& c = cands[size_t(w)];
-    const double dBic = base.bic() - c.bic();
+    // Candidates the data cannot distinguish from the best; of them, those with the fewest parameters.
+    int minK = 1 << 30;
+    for (const CandidateScore& c : cands)
+        if (c.bic() < bestBic + kBicMargin) minK = std::min(minK, c.parameters);
+    std::vector<int> simplest;
+    for (size_t i = 0; i < cands.size(); ++i)
+        if (cands[i].bic() < bestBic + kBicMargin && cands[i].parameters == minK) simplest.push_back(int(i));
+    std::stable_sort(simplest.begin(), simplest.end(), [&](int a, int b) { return cands[size_t(a)].bic() < cands[size_t(b)].bic(); });
+    const CandidateScore& first = cands[size_t(simplest[0])];
+    const double dBic = base.bic() - first.bic();
     if (dBic <= kBicMargin) {
-        std::snprintf(buf, sizeof buf, "the best candidate '%s' improves the training BIC by only %.1f (margin %.0f)",
-                      c.cause.c_str(), dBic, kBicMargin);
-        v.reason = buf;
-        return v;
-    }
-    const double qTest = chi2Quantile(std::max(1.0, c.dofTest), kConsistencyQuantile);
-    if (c.chi2Test > qTest) {
         std::snprintf(buf, sizeof buf,
-                      "the best candidate '%s' (dBIC %.1f on training data) leaves held-out chi2 = %.1f over %.0f "
-                      "degrees of freedom, above the 0.999 quantile %.1f: it does not explain the residual",
-                      c.cause.c_str(), dBic, c.chi2Test, c.dofTest, qTest);
+                      "no candidate materially reduces the misfit: the best, '%s', improves the training BIC by only "
+                      "%.1f (margin %.0f)",
+                      first.cause.c_str(), dBic, kBicMargin);
         v.reason = buf;
         return v;
     }
-    if (c.chi2Test >= base.chi2Test) {
-        std::snprintf(buf, sizeof buf, "the best candidate '%s' does not predict the held-out data better than the baseline",
-                      c.cause.c_str());
+    std::vector<int> explaining;
+    for (int i : simplest)
+        if (base.bic() - cands[size_t(i)].bic() > kBicMargin && heldOutTest(base, cands[size_t(i)]).explains())
+            explaining.push_back(i);
+    if (explaining.size() > 1) {
+        std::string names;
+        for (int i : explaining) names += (names.empty() ? "'" : ", '") + cands[size_t(i)].cause + "'";
+        std::snprintf(buf, sizeof buf,
+                      "%s (%d parameter%s each) are within dBIC < %.0f of each other and each explains the held-out "
+                      "data: the data cannot tell them apart",
+                      names.c_str(), minK, minK == 1 ? "" : "s", kBicMargin);
+        v.cause = "ambiguous";
+        v.tied = explaining;
         v.reason = buf;
         return v;
     }
-    std::snprintf(buf, sizeof buf,
-                  "'%s' lowers the training BIC by %.1f (> %.0f), no simpler or equal candidate comes within the margin, "
-                  "and its held-out chi2 = %.1f over %.0f degrees of freedom is within the noise (0.999 quantile %.1f)",
-                  c.cause.c_str(), dBic, kBicMargin, c.chi2Test, c.dofTest, qTest);
+    if (explaining.empty()) {
+        const HeldOutTest t = heldOutTest(base, first);
+        if (!t.better)
+            std::snprintf(buf, sizeof buf, "the best candidate '%s' does not predict the held-out data better than the baseline",
+                          first.cause.c_str());
+        else
+            std::snprintf(buf, sizeof buf,
+                          "the best candidate '%s' (dBIC %.1f on training data) leaves held-out chi2 = %.1f over %.0f "
+                          "degrees of freedom, above the 0.999 quantile %.1f, and removes only %.0f %% of the baseline's "
+                          "held-out excess misfit (a name needs %.0f %%): it does not explain the residual",
+                          first.cause.c_str(), dBic, first.chi2Test, first.dofTest, t.quantile, 100 * t.share,
+                          100 * kExcessRemovedThreshold);
+        v.reason = buf;
+        return v;
+    }
+    const int w = explaining[0];
+    const CandidateScore& c = cands[size_t(w)];
+    const HeldOutTest t = heldOutTest(base, c);
+    const char* tie = simplest.size() > 1 ? " (the candidates tied with it on training data fail the held-out test)" : "";
+    if (t.exact)
+        std::snprintf(buf, sizeof buf,
+                      "'%s' lowers the training BIC by %.1f (> %.0f), no simpler or equal candidate comes within the "
+                      "margin%s, and its held-out chi2 = %.1f over %.0f degrees of freedom is within the noise (0.999 "
+                      "quantile %.1f)",
+                      c.cause.c_str(), base.bic() - c.bic(), kBicMargin, tie, c.chi2Test, c.dofTest, t.quantile);
+    else
+        std::snprintf(buf, sizeof buf,
+                      "'%s' lowers the training BIC by %.1f (> %.0f), no simpler or equal candidate comes within the "
+                      "margin%s, and it removes %.1f %% of the baseline's held-out excess misfit (>= %.0f %%); a residual "
+                      "misfit remains: held-out chi2 = %.1f over %.0f degrees of freedom (chi2/dof %.2f) is above the "
+                      "0.999 quantile %.1f",
+                      c.cause.c_str(), base.bic() - c.bic(), kBicMargin, tie, 100 * t.share, 100 * kExcessRemovedThreshold,
+                      c.chi2Test, c.dofTest, c.chi2Test / c.dofTest, t.quantile);
     v.cause = c.cause;
     v.winner = w;
+    v.residualMisfit = !t.exact;
     v.reason = buf;
     return v;
 }

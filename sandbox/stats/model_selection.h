@@ -13,8 +13,19 @@
 //    other candidate with as few or fewer parameters comes within kBicMargin of it (otherwise the data
 //    cannot tell them apart: a candidate with more parameters that is within the margin loses to the
 //    simpler one, Occam), and (3) its χ² on the held-out series is consistent with the noise (0.999
-//    quantile) and lower than the baseline's there. Otherwise the verdict is `unexplained`: the
-//    residual is above the noise and no candidate explains it — never a forced name.
+//    quantile) and lower than the baseline's there, or (3') it removes at least
+//    kExcessRemovedThreshold = 0.9 of the baseline's held-out excess misfit (χ² − dof): then it is
+//    named with a `residual_misfit`. Why (3'): with many samples an exact χ² test fails for every
+//    model that is only nearly right (a 1 % model error over 90 000 samples is many σ), yet the
+//    cause that accounts for 90 % of the discrepancy is what the user must act on first; what
+//    remains is reported beside the name, not hidden. 0.9 leaves the unexplained part at most a
+//    tenth of what the name explains, an order of magnitude, so a second effect of comparable size
+//    (which would leave ≥ 25–50 % of the excess) is never named as the whole story.
+//  * `ambiguous`: two or more candidates with the fewest parameters within kBicMargin of the best
+//    both explain the held-out data by (3) or (3'): the data cannot separate them. They are reported
+//    together (the driver adds their plausibility and the measurement that would separate them).
+//  * `unexplained`: the residual is above the noise and no candidate materially reduces it (no BIC
+//    gain above the margin, or no candidate passes (3)/(3')) — never a forced name.
 //  * The 0.999 quantile of χ²(ν) is exact: the inverse of the regularised lower incomplete gamma
 //    function P(ν/2, x/2) = p (Abramowitz & Stegun 26.4.19), from Boost.Math.
 #include <cstdint>
@@ -26,6 +37,9 @@ namespace rasp {
 
 constexpr double kBicMargin = 10.0;
 constexpr double kConsistencyQuantile = 0.999;
+/// Share of the baseline's held-out excess misfit a candidate must remove to be named despite a
+/// residual misfit (the rule above says why 0.9).
+constexpr double kExcessRemovedThreshold = 0.9;
 
 /// The p-quantile of χ²(dof): x with P(dof/2, x/2) = p (Boost.Math, to double precision); any p in
 /// (0, 1), else InputError. A dof below 1 is taken as 1 (a diagnosis with fewer data than nuisance
@@ -79,12 +93,21 @@ struct CandidateScore {
     double chi2Test = 0;         ///< χ² on the held-out series
     double dofTest = 0;          ///< held-out data points minus held-out nuisance parameters
     double bic() const;          ///< χ²_train + k ln n_train
+    /// Held-out misfit beyond what the noise explains, χ²_test − dof_test (≈ 0 for a right model).
+    double heldoutExcess() const { return chi2Test - dofTest; }
 };
 
+/// The share of the baseline's held-out excess misfit that candidate c removes, 1 − excess_c/excess_b,
+/// at most 1 (a candidate below its dof removes it all); 0 when the baseline has no held-out excess
+/// (then only the exact χ² test can name a cause).
+double shareOfExcessRemoved(const CandidateScore& baseline, const CandidateScore& c);
+
 struct Verdict {
-    std::string cause;           ///< "none", a candidate cause, or "unexplained"
-    int winner = -1;             ///< index into the candidates, −1 for none/unexplained
+    std::string cause;           ///< "none", a candidate cause, "ambiguous" or "unexplained"
+    int winner = -1;             ///< index into the candidates, −1 for none/ambiguous/unexplained
     int best = -1;               ///< lowest-BIC candidate (reported for unexplained)
+    std::vector<int> tied;       ///< ambiguous: the candidates reported together, lowest BIC first
+    bool residualMisfit = false; ///< the winner passed (3') but not the exact held-out χ² test (3)
     std::string reason;          ///< one sentence: which test decided
 };
 

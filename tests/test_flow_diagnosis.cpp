@@ -4,10 +4,12 @@
 // outside the vocabulary `unexplained`. The tracker loop (render → track → diagnose) is at the end.
 #include <doctest/doctest.h>
 
+#include <algorithm>
 #include <chrono>
 #include <cmath>
 #include <fstream>
 #include <random>
+#include <sstream>
 
 #include "sandbox/cli/command_line.h"
 #include "sandbox/core/json.h"
@@ -301,6 +303,74 @@ rasp::Json diagnoseTracks(const rasp::test::TempDir& dir, const std::string& csv
 }
 
 }  // namespace
+
+TEST_CASE("diagnose flow_tracks: tracks in millimetres or milliseconds are errors naming the file and columns") {
+    // The shipped clean tracks (SI), cut to the samples within 19 mm of the origin (a few centimetres of
+    // flight, which the plain 20 m / 60 s range checks pass in mm or ms alike), then rescaled: positions
+    // ×1000 (mm) or times ×1000 (ms). The acceleration along gravity (≈ 1000 g or 1e-6 g) gives them away.
+    // SI data are not flagged: every other flow_tracks diagnosis in this file passes the same check.
+    const std::string src = std::string(RASP_SOURCE_DIR) + "/scenes/measurements/flow_clean.csv";
+    rasp::Measurement m;
+    m.kind = rasp::Measurement::Kind::FlowTracks;
+    rasp::parseMeasurementCsv(rasp::test::slurp(src), src, m);
+    rasp::test::TempDir dir("flow_units");
+    auto write = [&](const std::string& name, double tScale, double xScale) {
+        std::ostringstream c;
+        c.precision(12);
+        c << "track,t,x,z\n";
+        for (const auto& s : m.series) {
+            std::vector<size_t> keep;
+            for (size_t k = 0; k < s.t.size(); ++k)
+                if (std::abs(s.x[k]) < 0.019 && std::abs(s.z[k]) < 0.019) keep.push_back(k);
+            if (keep.size() < 8) continue;
+            for (size_t k : keep) c << s.id << "," << s.t[k] * tScale << "," << s.x[k] * xScale << "," << s.z[k] * xScale << "\n";
+        }
+        std::ofstream(dir / (name + ".csv")) << c.str();
+        std::ofstream(dir / (name + ".yaml")) << "kind: flow_tracks\nscene: " << kFlowScene << "\ndata: " << name
+                                              << ".csv\nnoise_m: 2.0e-5\n";
+        rasp::DiagnoseOptions o;
+        o.measurementPath = dir / (name + ".yaml");
+        o.quiet = true;
+        try {
+            rasp::runDiagnosis(o);
+        } catch (const rasp::InputError& e) {
+            return std::string(e.what());
+        }
+        return std::string();
+    };
+    const std::string mm = write("mm", 1, 1000), ms = write("ms", 1000, 1);
+    INFO(mm << "\n" << ms);
+    CHECK(mm.find("mm.csv: columns t and x,y,z") != std::string::npos);
+    CHECK(mm.find("millimetres?") != std::string::npos);
+    CHECK(mm.find("expected about the scene's |g| = 9.81") != std::string::npos);
+    CHECK(ms.find("ms.csv: columns t and x,y,z") != std::string::npos);
+    CHECK(ms.find("milliseconds?") != std::string::npos);
+}
+
+TEST_CASE("tracker: flow_launch's camera films 30 flights and the default --max-step links all 30") {
+    // The launch scene's 30 spheres cross the side camera at up to ~25 px/frame, above the linker's
+    // starting step of 20: the step is derived from the footage (sandbox/track/track_step.h). With
+    // --max-step 20 given, the 22 tracks come with a warning naming the value that keeps the rest.
+    rasp::test::TempDir dir("launch_step");
+    const std::string run = dir / "run";
+    REQUIRE(rasp::test::runQuiet(kFlowScene, run, {}) == 0);
+    auto track = [&](const std::vector<std::string>& extra) {
+        std::vector<std::string> args = {"track", run + "/frames/side", "--camera", run + "/frames/side/calibration.yaml",
+                                         "-o", dir / "track", "--fps", "2000", "--plane-y", "0", "--no-overlay", "--quiet"};
+        args.insert(args.end(), extra.begin(), extra.end());
+        rasp::cli::CommandLine cl;
+        REQUIRE(rasp::cli::parseCommandLine(args, cl).run);
+        return rasp::runTracker(cl.track);
+    };
+    const rasp::TrackResult d = track({});
+    CHECK(d.tracks == 30);
+    CHECK(d.maxStepDerived);
+    const rasp::TrackResult g = track({"--max-step", "20"});
+    CHECK(g.tracks == 22);
+    CHECK_FALSE(g.maxStepDerived);
+    CHECK(g.warning.find("left unlinked at --max-step 20") != std::string::npos);
+    CHECK(g.warning.find("--max-step 30 links") != std::string::npos);
+}
 
 TEST_CASE("diagnose flow_tracks: tracker loop: rendered and tracked flights in air give air_drag, in vacuum none") {
     // Issue 8's loop: run with air drag → render (side camera, 2000 fps) → sandbox track → diagnose

@@ -414,3 +414,23 @@ TEST_CASE("measurement: incline sled_mass_kg column and noise_deg are read and c
     }
     CHECK(e.find("applies to kind incline only") != std::string::npos);
 }
+
+TEST_CASE("diagnose incline: angles in radians are an error naming the line and the tilt start") {
+    // The sled's scene tilts from 8°: 0.153 (8.77° in radians) is below it, which no onset can be.
+    rasp::test::TempDir dir("incline_radians");
+    std::ofstream(dir / "a.csv") << "trial,angle_deg\n1,0.1531\n2,0.1535\n";
+    std::ofstream(dir / "m.yaml") << "kind: incline\nscene: " << kSled << "\ndata: a.csv\nnoise_deg: 0.1\n";
+    rasp::DiagnoseOptions o;
+    o.measurementPath = dir / "m.yaml";
+    o.quiet = true;
+    std::string e;
+    try {
+        rasp::runDiagnosis(o);
+    } catch (const rasp::InputError& x) {
+        e = x.what();
+    }
+    INFO(e);
+    CHECK(e.find("a.csv:2 (trial 1), column angle_deg") != std::string::npos);
+    CHECK(e.find("tilt start 8 deg") != std::string::npos);
+    CHECK(e.find("radians?") != std::string::npos);
+}

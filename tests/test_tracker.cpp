@@ -21,6 +21,7 @@
 #include "sandbox/track/track_detect.h"
 #include "sandbox/track/track_frames.h"
 #include "sandbox/track/track_link.h"
+#include "sandbox/track/track_step.h"
 #include "tests/run_helpers.h"
 #include "tests/temp_dir.h"
 #include "tests/tracker_harness.h"
@@ -685,4 +686,37 @@ TEST_CASE("tracker detection: polarity, region of interest and border") {
     const std::vector<float> med = bg.median();
     CHECK(*std::min_element(med.begin(), med.end()) == 100.0f);
     CHECK(*std::max_element(med.begin(), med.end()) == 100.0f);
+}
+
+TEST_CASE("tracker linking: a step too small for the footage is derived from it, or reported with the value that keeps it") {
+    // 5 particles 100 px apart moving 25 px/frame for 12 frames: at max-step 20 no track gets a second
+    // point, so all 60 detections are lost; the scan (20, 30, 45, …) finds 30 the smallest step that
+    // links them (exact by construction: every true step is 25 px, every wrong partner ≥ 100 px away).
+    std::vector<std::vector<rasp::Detection>> frames(12);
+    for (int k = 0; k < 12; ++k)
+        for (int p = 0; p < 5; ++p) {
+            rasp::Detection d;
+            d.u = 10 + 25.0 * k;
+            d.v = 50 + 100.0 * p;
+            d.area = 5;
+            frames[size_t(k)].push_back(d);
+        }
+    rasp::LinkOptions o;  // maxStep 20
+    const rasp::StepChoice derived = rasp::chooseMaxStep(frames, o, true);
+    CHECK(derived.derived);
+    CHECK(derived.maxStep == doctest::Approx(30));
+    CHECK(derived.tracks.size() == 5);
+    CHECK(derived.suggested.unlinked == 0);
+    CHECK(derived.atGiven.unlinked == 60);
+    const rasp::StepChoice given = rasp::chooseMaxStep(frames, o, false);
+    CHECK_FALSE(given.derived);
+    CHECK(given.tracks.empty());
+    CHECK(given.warning.find("60 of 60 detections were left unlinked at --max-step 20") != std::string::npos);
+    CHECK(given.warning.find("--max-step 30 links all but 0") != std::string::npos);
+    // A step that links everything already: no warning, nothing derived.
+    o.maxStep = 40;
+    const rasp::StepChoice enough = rasp::chooseMaxStep(frames, o, true);
+    CHECK_FALSE(enough.derived);
+    CHECK(enough.warning.empty());
+    CHECK(enough.tracks.size() == 5);
 }

@@ -130,8 +130,11 @@ void addLinking(CLI::App& cmd, TrackOptions& o) {
     cmd.add_option("--gate", l.gate, "max distance from an established track's prediction [px]")
         ->check(positiveNumber())
         ->capture_default_str();
-    cmd.add_option("--max-step", l.maxStep, "max displacement of a new track's second point [px/frame]")
+    cmd.add_option("--max-step", l.maxStep,
+                   "max displacement of a new track's second point [px/frame]; not given: derived from the footage, "
+                   "starting from this value")
         ->check(positiveNumber())
+        ->each([&o](const std::string&) { o.deriveMaxStep = false; })
         ->capture_default_str();
     cmd.add_option("--max-gap", l.maxGap, "frames a track may go undetected")->transform(integerAtLeast(0))->capture_default_str();
     cmd.add_option("--min-length", l.minLength, "shorter tracks are dropped [points]")

@@ -9,6 +9,7 @@
 #include <Eigen/Dense>
 #include <algorithm>
 #include <cmath>
+#include <cstdio>
 #include <limits>
 #include <numeric>
 
@@ -169,6 +170,49 @@ private:
     std::vector<Track> tracks_;
 };
 
+/// Units guard: the acceleration along gravity of a free flight is ≈ −g (drag changes it by a fraction),
+/// so the median over tracks of a free quadratic fit's 2c along "up" must be within [0.3, 3] of |g|.
+/// Positions in millimetres give ≈ 1000 g, times in milliseconds ≈ 1e-6 g, both ≈ 1e-3 g: sizes the
+/// plain range checks of measurement.cpp (20 m, 60 s) let through for a flight of a few centimetres.
+void checkTrackUnits(const Measurement& m, const Vec3& gravity) {
+    const double g = gravity.norm();
+    if (!(g > 0)) return;
+    const Vec3 up = -gravity / g;
+    std::vector<double> acc;
+    const MeasuredSeries* example = nullptr;
+    for (const MeasuredSeries& s : m.series) {
+        if (s.t.size() < 5) continue;
+        Eigen::Matrix3d A = Eigen::Matrix3d::Zero();
+        Eigen::Vector3d b = Eigen::Vector3d::Zero();
+        const double T = std::max(s.t.back() - s.t.front(), 1e-300);
+        for (size_t k = 0; k < s.t.size(); ++k) {
+            const double x = (s.t[k] - s.t.front()) / T;  // scaled for conditioning
+            const Eigen::Vector3d row(1, x, x * x);
+            A += row * row.transpose();
+            b += row * Vec3(s.x[k], s.y[k], s.z[k]).dot(up);
+        }
+        const Eigen::Vector3d c = A.ldlt().solve(b);
+        acc.push_back(2 * c[2] / (T * T));
+        if (!example) example = &s;
+    }
+    if (acc.empty()) return;
+    std::nth_element(acc.begin(), acc.begin() + long(acc.size() / 2), acc.end());
+    const double a = -acc[acc.size() / 2];  // downward acceleration
+    if (a >= 0.3 * g && a <= 3 * g) return;
+    const double ratio = a / g;
+    std::string hint = " (the file must be in SI units, m and s)";
+    if (ratio > 300 && ratio < 3000) hint = " (positions in millimetres? that gives ~1000 g; the file must be in SI units, m)";
+    else if (ratio > 3e-7 && ratio < 3e-6) hint = " (times in milliseconds? that gives ~1e-6 g; the file must be in SI units, s)";
+    else if (ratio > 3e-4 && ratio < 3e-3) hint = " (millimetres and milliseconds? that gives ~1e-3 g; the file must be in SI units)";
+    char b[400];
+    std::snprintf(b, sizeof b,
+                  ": columns t and x,y,z: the flights' downward acceleration (median over %zu tracks of a quadratic fit "
+                  "along gravity, e.g. track %s from line %d) is %.4g m/s^2, expected about the scene's |g| = %.4g m/s^2 "
+                  "(0.3 to 3 times it with drag)",
+                  acc.size(), example->id.c_str(), example->line.front(), a, g);
+    throw InputError(m.dataPath + b + hint);
+}
+
 FlowProblem::FlowProblem(const Measurement& m)
     : m_(m), scene_(loadScene(m.scenePath)), sim_(scene_), noiseEstimate_(estimateNoiseFromThirdDifferences(m)),
       sigma_(m.noise ? *m.noise : noiseEstimate_), threads_(std::max(1, omp_get_max_threads())),
@@ -176,6 +220,7 @@ FlowProblem::FlowProblem(const Measurement& m)
     if (!(sigma_ > 0))
         throw InputError(m.file + ": noise_m is not given and cannot be estimated from the data (no four equally "
                          "spaced samples); add noise_m");
+    checkTrackUnits(m, sim_.gravity());
     obs_ = observation(m, sim_.gravity());
     const size_t d = dims();
     for (const MeasuredSeries& s : m.series) {

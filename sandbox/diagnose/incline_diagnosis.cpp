@@ -7,6 +7,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdio>
 #include <functional>
 #include <limits>
 #include <map>
@@ -117,8 +118,32 @@ InclineProblem::InclineProblem(const Measurement& m)
     estimateNumericalError();
 }
 
+/// Onset angles below the tilt's start are impossible (the plate was never that low, and a body that
+/// slides at the start angle gives that angle): such data are in radians, or from another protocol.
+void checkAnglesAboveStart(const Measurement& m, double startDeg) {
+    for (size_t i = 0; i < m.angles.size(); ++i) {
+        const double a = m.angles[i].second;
+        if (a >= startDeg) continue;
+        char b[200];
+        std::snprintf(b, sizeof b, "%.6g", a);
+        const double asDeg = a * 180.0 / kPi;
+        std::string hint;
+        if (a < 0.5 * kPi && asDeg >= startDeg) {
+            char h[160];
+            std::snprintf(h, sizeof h, " (radians? %.6g rad = %.4g deg; the column is in degrees)", a, asDeg);
+            hint = h;
+        }
+        char s[64];
+        std::snprintf(s, sizeof s, "%.6g", startDeg);
+        throw InputError(m.dataPath + ":" + std::to_string(m.angleLine[i]) + " (trial " + m.angles[i].first +
+                         "), column angle_deg: expected an onset angle at or above the baseline's tilt start " + s +
+                         " deg (scene " + m.scenePath + "), found " + b + hint);
+    }
+}
+
 void InclineProblem::findConditions() {
     if (!slide_) {
+        checkAnglesAboveStart(m_, sim_.startAngleDeg());
         // Conditions: distinct body masses (0 = the scene's).
         for (size_t i = 0; i < m_.angles.size(); ++i) {
             const double mass = m_.angleMass.empty() ? 0.0 : m_.angleMass[i];

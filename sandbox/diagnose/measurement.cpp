@@ -107,6 +107,7 @@ void parseMeasurementCsv(const std::string& text, const std::string& file, Measu
                 m.angleMass.push_back(v[2]);
             }
             m.angles.emplace_back(f[0], v[1]);
+            m.angleLine.push_back(lineNo);
             continue;
         }
         const double t = v[1];

@@ -49,6 +49,8 @@ struct Measurement {
     std::vector<std::pair<std::string, double>> angles;
     /// incline with trial,angle_deg,sled_mass_kg: the body mass of each angle row [kg] (else empty).
     std::vector<double> angleMass;
+    /// incline angles: the CSV line of each angle row (for messages).
+    std::vector<int> angleLine;
 };
 
 /// Reads and validates a measurement file and its CSV. Throws InputError.

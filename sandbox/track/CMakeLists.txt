@@ -7,6 +7,7 @@ add_library(rasp_track STATIC
   track_detect.cpp
   track_frames.cpp
   track_link.cpp
+  track_step.cpp
   track_metrics.cpp
   gray_frame.h
   track_camera.h
@@ -14,6 +15,7 @@ add_library(rasp_track STATIC
   track_detect.h
   track_frames.h
   track_link.h
+  track_step.h
   track_metrics.h
 )
 target_link_libraries(rasp_track PUBLIC rasp_output rasp_image rasp_stats)

@@ -102,57 +102,9 @@ bool writeOverlay(FrameSource& src, const std::vector<ImageTrack>& tracks, const
     return true;
 }
 
-}  // namespace
-
-TrackResult runTracker(const TrackOptions& o) {
-    const CalibratedCamera cam = readCameraCalibration(o.calibration);
-    const FlowFrame frame = makeFlowFrame(o.forward, o.up);
-    FrameSource src(o.input);
-    if (src.width() != cam.width || src.height() != cam.height)
-        throw InputError("track: the frames of '" + o.input + "' are " + std::to_string(src.width()) + " x " +
-                         std::to_string(src.height()) + " px, the calibration '" + o.calibration + "' is for " +
-                         std::to_string(cam.width) + " x " + std::to_string(cam.height) + " px");
-    if (o.detect.roi[0] >= src.width() || o.detect.roi[1] >= src.height())
-        throw InputError("track: --roi starts outside the " + std::to_string(src.width()) + " x " +
-                         std::to_string(src.height()) + " px frames");
-    ensureDirectory(o.outDir);
-
-    // Pass 1: the static background.
-    BackgroundModel bg(o.backgroundFrames);
-    GrayFrame f;
-    while (src.next(f)) bg.offer(f);
-    const std::vector<float> background = bg.median();
-
-    // Pass 2: detect and link.
-    src.rewind();
-    TrackLinker linker(o.link);
-    TrackResult r;
-    std::string detCsv = "frame,u,v,area,mass\n";
-    char line[160];
-    double seconds = 0, sigmaSum = 0, thresholdSum = 0;
-    while (src.next(f)) {
-        const auto t0 = std::chrono::steady_clock::now();
-        const FrameDetections d = detectParticles(f, background, o.detect);
-        linker.add(d.particles);
-        seconds += std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
-        for (const Detection& p : d.particles) {
-            std::snprintf(line, sizeof line, "%d,%.6f,%.6f,%d,%.6g\n", r.frames, p.u, p.v, p.area, p.mass);
-            detCsv += line;
-        }
-        r.detections += static_cast<long long>(d.particles.size());
-        sigmaSum += d.sigma;
-        thresholdSum += d.threshold;
-        ++r.frames;
-    }
-    const std::vector<ImageTrack> tracks = linker.finish();
-    r.detectLinkSeconds = seconds;
-    const std::vector<WorldTrack> world =
-        toWorld(tracks, cam, o.plane, FrameTiming{o.fps, 0.5 * o.exposureS}, o.fitFrames);
-    r.tracks = world.size();
-    const std::vector<WorldTrack> counted =
-        o.haveSurface ? atSurfaceCrossing(world, o.surface, o.haveBounds ? &o.surfaceBounds : nullptr, o.fitFrames)
-                      : world;
-
+/// metrics.json's description of the run: input, detection and linking settings, what was found.
+Json trackerJson(const TrackOptions& o, const FrameSource& src, const TrackResult& r, const StepChoice& step,
+                 double sigmaSum, double thresholdSum) {
     Json extra = Json::object();
     extra["input"] = o.input;
     extra["calibration"] = o.calibration;
@@ -164,6 +116,7 @@ TrackResult runTracker(const TrackOptions& o) {
     extra["noise_sigma_mean"] = r.frames ? Json(sigmaSum / r.frames) : Json(nullptr);
     extra["threshold_mean"] = r.frames ? Json(thresholdSum / r.frames) : Json(nullptr);
     extra["tracks"] = int64_t(r.tracks);
+    extra["unlinked_detections"] = int64_t(r.unlinked);
     if (o.haveSurface) {
         Json sj = Json::object();
         sj["point"] = Json::array({o.surface.point.x(), o.surface.point.y(), o.surface.point.z()});
@@ -188,12 +141,86 @@ TrackResult runTracker(const TrackOptions& o) {
     extra["detect"] = det;
     Json link = Json::object();
     link["gate_px"] = o.link.gate;
-    link["max_step_px"] = o.link.maxStep;
+    link["max_step_px"] = step.maxStep;
+    link["max_step_source"] = step.derived ? "derived from the footage (sandbox/track/track_step.h)"
+                              : o.deriveMaxStep ? "default (no larger step links more of the footage)"
+                                                : "--max-step";
+    Json scan = Json::array();
+    for (const StepTrial& t : step.scan) {
+        Json e = Json::object();
+        e["max_step_px"] = t.maxStep;
+        e["tracks"] = int64_t(t.tracks);
+        e["unlinked_detections"] = int64_t(t.unlinked);
+        scan.push_back(e);
+    }
+    link["max_step_scan"] = scan;
+    if (!step.warning.empty()) link["warning"] = step.warning;
     link["max_gap"] = int64_t(o.link.maxGap);
     link["min_length"] = int64_t(o.link.minLength);
     link["bridge_gap"] = int64_t(o.link.bridgeGap);
     link["bridge_growth_px_per_frame"] = o.link.bridgeGrowth;
     extra["link"] = link;
+    return extra;
+}
+
+}  // namespace
+
+TrackResult runTracker(const TrackOptions& o) {
+    const CalibratedCamera cam = readCameraCalibration(o.calibration);
+    const FlowFrame frame = makeFlowFrame(o.forward, o.up);
+    FrameSource src(o.input);
+    if (src.width() != cam.width || src.height() != cam.height)
+        throw InputError("track: the frames of '" + o.input + "' are " + std::to_string(src.width()) + " x " +
+                         std::to_string(src.height()) + " px, the calibration '" + o.calibration + "' is for " +
+                         std::to_string(cam.width) + " x " + std::to_string(cam.height) + " px");
+    if (o.detect.roi[0] >= src.width() || o.detect.roi[1] >= src.height())
+        throw InputError("track: --roi starts outside the " + std::to_string(src.width()) + " x " +
+                         std::to_string(src.height()) + " px frames");
+    ensureDirectory(o.outDir);
+
+    // Pass 1: the static background.
+    BackgroundModel bg(o.backgroundFrames);
+    GrayFrame f;
+    while (src.next(f)) bg.offer(f);
+    const std::vector<float> background = bg.median();
+
+    // Pass 2: detect; then link (the detections are kept: the step scan links them several times).
+    src.rewind();
+    TrackResult r;
+    std::vector<std::vector<Detection>> perFrame;
+    std::string detCsv = "frame,u,v,area,mass\n";
+    char line[160];
+    double seconds = 0, sigmaSum = 0, thresholdSum = 0;
+    while (src.next(f)) {
+        const auto t0 = std::chrono::steady_clock::now();
+        const FrameDetections d = detectParticles(f, background, o.detect);
+        seconds += std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+        for (const Detection& p : d.particles) {
+            std::snprintf(line, sizeof line, "%d,%.6f,%.6f,%d,%.6g\n", r.frames, p.u, p.v, p.area, p.mass);
+            detCsv += line;
+        }
+        r.detections += static_cast<long long>(d.particles.size());
+        sigmaSum += d.sigma;
+        thresholdSum += d.threshold;
+        perFrame.push_back(d.particles);
+        ++r.frames;
+    }
+    const auto tLink = std::chrono::steady_clock::now();
+    StepChoice step = chooseMaxStep(perFrame, o.link, o.deriveMaxStep);
+    seconds += std::chrono::duration<double>(std::chrono::steady_clock::now() - tLink).count();
+    const std::vector<ImageTrack> tracks = std::move(step.tracks);
+    r.detectLinkSeconds = seconds;
+    r.maxStep = step.maxStep;
+    r.maxStepDerived = step.derived;
+    r.unlinked = step.derived ? step.suggested.unlinked : step.atGiven.unlinked;
+    r.warning = step.warning;
+    const std::vector<WorldTrack> world =
+        toWorld(tracks, cam, o.plane, FrameTiming{o.fps, 0.5 * o.exposureS}, o.fitFrames);
+    r.tracks = world.size();
+    const std::vector<WorldTrack> counted =
+        o.haveSurface ? atSurfaceCrossing(world, o.surface, o.haveBounds ? &o.surfaceBounds : nullptr, o.fitFrames)
+                      : world;
+    const Json extra = trackerJson(o, src, r, step, sigmaSum, thresholdSum);
 
     writeFileAtomic(o.outDir + "/detections.csv", detCsv);
     writeFileAtomic(o.outDir + "/tracks.csv", tracksCsv(world));
@@ -201,9 +228,14 @@ TrackResult runTracker(const TrackOptions& o) {
                     dumpJson(trackMetricsJson(counted, frame, o.plane, "footage:" + o.input, o.fitFrames, o.bins, extra)) + "\n");
     writeFileAtomic(o.outDir + "/metrics.csv", trackMetricsCsv(counted, frame, o.plane));
     if (o.overlay) writeOverlay(src, tracks, o);
+    // The loss is reported even with --quiet: it changes what the tracks mean.
+    if (!r.warning.empty()) std::fprintf(stderr, "[track] %s\n", r.warning.c_str());
     if (!o.quiet)
-        std::fprintf(stderr, "[track] %d frames, %lld detections, %zu tracks; detection + linking %.3f s (%.1f frames/s) -> %s\n",
-                     r.frames, r.detections, r.tracks, seconds, seconds > 0 ? r.frames / seconds : 0.0, o.outDir.c_str());
+        std::fprintf(stderr,
+                     "[track] %d frames, %lld detections, %zu tracks (--max-step %.4g%s, %lld detections unlinked); "
+                     "detection + linking %.3f s (%.1f frames/s) -> %s\n",
+                     r.frames, r.detections, r.tracks, r.maxStep, r.maxStepDerived ? ", derived" : "", r.unlinked,
+                     seconds, seconds > 0 ? r.frames / seconds : 0.0, o.outDir.c_str());
     return r;
 }
 

@@ -16,6 +16,7 @@
 #include "sandbox/track/track_camera.h"
 #include "sandbox/track/track_detect.h"
 #include "sandbox/track/track_link.h"
+#include "sandbox/track/track_step.h"
 #include "sandbox/track/track_metrics.h"
 
 namespace rasp {
@@ -36,6 +37,9 @@ struct TrackOptions {
     Box3 surfaceBounds;           ///< crossing points outside are not counted [m]
     DetectOptions detect;
     LinkOptions link;
+    /// --max-step not given: derive it from the footage (sandbox/track/track_step.h); given: use it, and
+    /// warn with the value that would link what it left unlinked.
+    bool deriveMaxStep = true;
     int fitFrames = 5;            ///< points of a track's velocity fit (≥ 2)
     int bins = 30;                ///< histogram bins in metrics.json
     int backgroundFrames = 31;    ///< frames in the median background (odd)
@@ -49,6 +53,10 @@ struct TrackResult {
     int frames = 0;
     long long detections = 0;
     size_t tracks = 0;
+    double maxStep = 0;            ///< the --max-step the tracks were linked with [px/frame]
+    bool maxStepDerived = false;   ///< it was derived from the footage
+    long long unlinked = 0;        ///< detections in no track
+    std::string warning;           ///< what was left unlinked at the given --max-step (empty: nothing)
     double detectLinkSeconds = 0;  ///< wall time of detection + linking (not background, I/O of outputs)
 };
 

@@ -27,6 +27,8 @@ struct PairCoeffs {
     double invWeakeningDistance = 0;///< 1/D_c [1/m]
     // Cohesion (hertz_mindlin_epsd2.h): an attractive normal force k_c · π R* δ (SJKR-type).
     double cohesionEnergyDensity = 0;  ///< k_c [J/m³ = N/m²]; 0 = no cohesion
+    // Tangential stiffness ratio (hertz_mindlin.h stiffness()): S_t = κ S_n instead of Mindlin's 8 G* sqrt(R* δ).
+    double tangentialStiffnessRatio = 0;  ///< κ = S_t/S_n [-]; 0 = Mindlin's 4 G*/E* from the materials
 };
 
 /// Geometry and kinematics of one contact, i against j (j may be a tool). Normal points from j to i.

@@ -29,9 +29,13 @@ inline Stiffness stiffness(const PairCoeffs& p, const ContactGeometry& g) {
     const double sn = 2.0 * p.eStar * sqrtRd;
     Stiffness k;
     k.kn = (2.0 / 3.0) * sn;
-    k.st = 8.0 * p.gStar * sqrtRd;
+    // A pair's `tangential_stiffness_ratio` κ replaces Mindlin's ratio S_t/S_n = 4 G*/E* (the tangential
+    // compliance that decides the rebound spin of a near-normal oblique impact, Maw, Barber & Fawcett 1976).
+    const double kappa = p.tangentialStiffnessRatio;
+    k.st = kappa > 0 ? kappa * sn : 8.0 * p.gStar * sqrtRd;
     k.gammaN = p.dampFactor * std::sqrt(sn * g.mEff);
-    k.gammaT = k.gammaN * p.tangentDampRatio;  // sqrt(S_t m*) = sqrt(S_n m*) sqrt(S_t/S_n)
+    // sqrt(S_t m*) = sqrt(S_n m*) sqrt(S_t/S_n)
+    k.gammaT = k.gammaN * (kappa > 0 ? std::sqrt(kappa) : p.tangentDampRatio);
     return k;
 }
 

@@ -66,6 +66,25 @@ def apparent_restitution(t, z, r, g):
     return out
 
 
+def plot_oblique(d, pd, out_dir, written, verdict, ext):
+    """oblique_impact: each measured quantity against incidence, data vs baseline vs extended model."""
+    cols = pd["columns"]
+    fig, axs = plt.subplots(len(cols), 1, figsize=(FIGSIZE[0], FIGSIZE[1] * 0.8 * len(cols)), sharex=True,
+                            squeeze=False)
+    for ax, c in zip(axs[:, 0], cols):
+        rows = [t for t in pd["trials"] if c in t["data"]]
+        th = [t["incidence_deg"] for t in rows]
+        ax.plot(th, [t["data"][c] for t in rows], "o", ms=4, color="C0", label="data")
+        ax.plot(th, [t["baseline"][c] for t in rows], "s", ms=3, mfc="none", color="k", label="baseline")
+        if ext != "baseline":
+            ax.plot(th, [t["extended"][c] for t in rows], "x", ms=4, color="r", label=ext + " (fitted)")
+        ax.set_ylabel(c)
+        ax.legend(fontsize=7)
+    axs[-1, 0].set_xlabel("incidence from the plate normal [deg]")
+    axs[0, 0].set_title("oblique impacts: data vs models (verdict: %s)" % verdict)
+    save_atomic(fig, out_dir, "diagnosis_oblique.png", written)
+
+
 def plot_incline(d, pd, out_dir, written, verdict, ext):
     trials = pd["trials"]
     if not pd["slide"]:
@@ -212,9 +231,11 @@ def main(out_dir):
     written = []
     verdict = d["verdict"]
     ext = d["gain"]["model"]
-    if d["kind"] in ("flow_tracks", "incline"):
+    if d["kind"] in ("flow_tracks", "incline", "oblique_impact"):
         if d["kind"] == "flow_tracks":
             flow_plots(d, pd, out_dir, written)
+        elif d["kind"] == "oblique_impact":
+            plot_oblique(d, pd, out_dir, written, verdict, ext)
         else:
             plot_incline(d, pd, out_dir, written, verdict, ext)
         for w in written:

@@ -13,6 +13,8 @@ add_library(rasp_diagnose STATIC
   incline_diagnosis.cpp
   incline_simulator.cpp
   measurement.cpp
+  oblique_diagnosis.cpp
+  oblique_simulator.cpp
   plausibility.cpp
   diagnose_command.h
   diagnosis_decision.h
@@ -25,6 +27,7 @@ add_library(rasp_diagnose STATIC
   flow_diagnosis.h
   incline_simulator.h
   measurement.h
+  oblique_simulator.h
   plausibility.h
 )
 target_link_libraries(rasp_diagnose PUBLIC rasp_engine rasp_output rasp_stats)

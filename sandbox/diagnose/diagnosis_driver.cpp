@@ -63,7 +63,7 @@ std::vector<size_t> allSeries(const DiagnosisProblem& p) {
 
 /// Each series is fitted or judged, never both: with fewer than two there is nothing to judge by.
 void requireTwoSeries(const DiagnosisKind& kind, const Measurement& m) {
-    const size_t n = m.angles.empty() ? m.series.size() : m.angles.size();
+    const size_t n = !m.rows.empty() ? m.rows.size() : m.angles.empty() ? m.series.size() : m.angles.size();
     if (n < 2)
         throw InputError(m.dataPath + ": diagnose needs at least 2 " + kind.seriesNoun + " (found " + std::to_string(n) +
                          "): candidates are fitted on some " + kind.seriesNoun + " and judged on the others");

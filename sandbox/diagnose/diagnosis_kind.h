@@ -32,6 +32,14 @@ struct DataFormat {
     double maxPosition = 1e300;  ///< largest plausible |position| [m]: data in mm exceed it ≈ 1000×
     double maxTime = 1e300;      ///< largest plausible time [s]: data in ms exceed it
     bool angleNoise = false;     ///< the measurement file may state noise_deg
+    /// Per-trial kinds: the header is `layouts[0]` (the id and key columns) followed by any of these,
+    /// each at most once; one row per trial, an empty field where a quantity was not measured.
+    std::vector<std::string> optionalColumns = {};
+    /// Per-trial kinds: the range of the key column, [keyMin, keyMax), and what it is.
+    double keyMin = 0, keyMax = 0;
+    /// Per-trial kinds: the plausible |value| of each optional column (same order); a larger one is a
+    /// unit error (a ratio in percent). 0: no bound.
+    std::vector<double> optionalMaxAbs = {};
 };
 
 /// One fitted parameter of a candidate, in the coordinate u the minimiser searches (a log axis is

@@ -7,6 +7,7 @@ namespace rasp {
 const DiagnosisKind& dropTestKind();    // drop_diagnosis.cpp
 const DiagnosisKind& inclineKind();     // incline_diagnosis.cpp
 const DiagnosisKind& flowTracksKind();  // flow_diagnosis.cpp
+const DiagnosisKind& obliqueImpactKind();  // oblique_diagnosis.cpp
 
 namespace {
 /// In the order the measurement file's `kind:` lists them.
@@ -15,6 +16,7 @@ const std::vector<const DiagnosisKind*>& kinds() {
         &dropTestKind(),
         &inclineKind(),
         &flowTracksKind(),
+        &obliqueImpactKind(),
     };
     return all;
 }

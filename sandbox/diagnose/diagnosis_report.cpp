@@ -28,10 +28,17 @@ std::string diagnosisMarkdown(const Json& d, const DiagnosisKind& kind) {
     o << "**Verdict: `" << d["verdict"].get<std::string>() << "`** — " << d["verdict_reason"].get<std::string>() << ".\n\n";
     o << decisionSentence(d);
     // Residual unit: µm for tracked positions; degrees for incline angle data (kind incline).
-    const bool deg = d.contains("residual_unit") && d["residual_unit"].get<std::string>() == "deg";
-    const double scale = deg ? 1.0 : 1e6;
-    const char* unit = deg ? "°" : "µm";
-    if (deg)
+    const std::string residualUnit = d.contains("residual_unit") ? d["residual_unit"].get<std::string>() : "m";
+    const bool deg = residualUnit == "deg";
+    // oblique_impact: columns of different units, residuals counted in units of each column's σ.
+    const bool sig = residualUnit == "sigma";
+    const double scale = deg || sig ? 1.0 : 1e6;
+    const char* unit = deg ? "°" : sig ? "σ" : "µm";
+    if (sig) {
+        o << "Noise per column (stated):";
+        for (const auto& [k, v] : d["noise"].items()) o << " " << k << " σ = " << fmt(v.get<double>(), "%.3g") << ";";
+        o << " residuals and rmse are in units of each column's σ.\n\n";
+    } else if (deg)
         o << "Angle noise σ = " << fmt(d["noise_deg"].get<double>(), "%.3f") << "° (" << d["noise_source"].get<std::string>()
           << "; the pooled spread of repeated trials is " << fmt(d["noise_estimated_deg"].get<double>(), "%.3f") << "°).\n\n";
     else

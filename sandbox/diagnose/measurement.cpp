@@ -2,9 +2,11 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdio>
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
+#include <limits>
 #include <map>
 #include <sstream>
 
@@ -47,6 +49,81 @@ const DataFormat& formatOf(const std::string& kind) {
     return k->data;
 }
 
+/// A per-trial CSV (DataFormat::optionalColumns): `id,key` then any of the optional columns, one row per
+/// trial, an empty field for a quantity not measured in that trial (digitised figures measure different
+/// quantities at different incidences).
+void parseRowCsv(std::istream& in, int lineNo, const std::vector<std::string>& header, const std::string& file,
+                 const DataFormat& format, Measurement& m) {
+    const std::vector<std::string>& fixed = format.layouts[0];
+    std::string optional;
+    for (const auto& c : format.optionalColumns) optional += (optional.empty() ? "" : ", ") + c;
+    const std::string want = join(fixed) + " followed by one or more of " + optional;
+    if (header.size() < fixed.size() + 1 || !std::equal(fixed.begin(), fixed.end(), header.begin()))
+        throw InputError(file + ":" + std::to_string(lineNo) + ": expected the header " + want + " for kind " + m.kind +
+                         ", found '" + join(header) + "'");
+    std::vector<size_t> which;  // index into optionalColumns per quantity column
+    for (size_t c = fixed.size(); c < header.size(); ++c) {
+        const auto it = std::find(format.optionalColumns.begin(), format.optionalColumns.end(), header[c]);
+        if (it == format.optionalColumns.end())
+            throw InputError(file + ":" + std::to_string(lineNo) + ": unknown column '" + header[c] + "' for kind " +
+                             m.kind + "; expected " + want);
+        if (std::find(m.rowColumns.begin(), m.rowColumns.end(), header[c]) != m.rowColumns.end())
+            throw InputError(file + ":" + std::to_string(lineNo) + ": column '" + header[c] + "' appears twice");
+        m.rowColumns.push_back(header[c]);
+        which.push_back(size_t(it - format.optionalColumns.begin()));
+    }
+    std::string line;
+    int row = 0;
+    while (std::getline(in, line)) {
+        ++lineNo;
+        const std::string tl = trim(line);
+        if (tl.empty() || tl[0] == '#') continue;
+        ++row;
+        const std::string where = file + ":" + std::to_string(lineNo) + " (row " + std::to_string(row) + ")";
+        const auto f = splitComma(line);
+        if (f.size() != header.size())
+            throw InputError(where + ": expected " + std::to_string(header.size()) + " fields (" + join(header) +
+                             "), found " + std::to_string(f.size()));
+        if (f[0].empty()) throw InputError(where + ": empty " + header[0] + " id");
+        auto number = [&](size_t c) {
+            const char* s = f[c].c_str();
+            char* end = nullptr;
+            const double v = std::strtod(s, &end);
+            if (f[c].empty() || end == s || *end != '\0' || !std::isfinite(v))
+                throw InputError(where + ", column " + header[c] + ": expected a finite number, found '" + f[c] + "'");
+            return v;
+        };
+        MeasuredRow r;
+        r.id = f[0];
+        r.line = lineNo;
+        r.key = number(1);
+        if (!(r.key >= format.keyMin && r.key < format.keyMax))
+            throw InputError(where + ", column " + header[1] + ": expected a value in [" + std::to_string(int(format.keyMin)) +
+                             ", " + std::to_string(int(format.keyMax)) + "), found " + f[1]);
+        bool any = false;
+        for (size_t c = 0; c < which.size(); ++c) {
+            const size_t col = fixed.size() + c;
+            if (f[col].empty()) { r.values.push_back(std::numeric_limits<double>::quiet_NaN()); continue; }
+            const double v = number(col);
+            const double bound = which[c] < format.optionalMaxAbs.size() ? format.optionalMaxAbs[which[c]] : 0.0;
+            if (bound > 0 && std::abs(v) > bound) {
+                char b[32];
+                std::snprintf(b, sizeof b, "%g", bound);
+                throw InputError(where + ", column " + header[col] + ": expected |value| <= " + b + ", found " + f[col] +
+                                 (bound <= 2 ? " (percent? a ratio is a fraction, e.g. 0.85)" : ""));
+            }
+            r.values.push_back(v);
+            any = true;
+        }
+        if (!any) throw InputError(where + ": no measured value in this row (all of " + join(m.rowColumns) + " empty)");
+        for (const MeasuredRow& o : m.rows)
+            if (o.id == r.id)
+                throw InputError(where + ": trial '" + r.id + "' appears twice (first at line " + std::to_string(o.line) + ")");
+        m.rows.push_back(r);
+    }
+    if (row == 0) throw InputError(file + ": no data rows after the header");
+}
+
 }  // namespace
 
 void parseMeasurementCsv(const std::string& text, const std::string& file, Measurement& m) {
@@ -59,6 +136,11 @@ void parseMeasurementCsv(const std::string& text, const std::string& file, Measu
         if (!trim(line).empty() && trim(line)[0] != '#') { header = splitComma(line); break; }
     }
     const DataFormat& format = formatOf(m.kind);
+    if (!format.optionalColumns.empty()) {
+        if (header.empty()) throw InputError(file + ": empty file; expected a header line");
+        parseRowCsv(in, lineNo, header, file, format, m);
+        return;
+    }
     const auto& allowed = format.layouts;
     std::string expected;
     for (const auto& l : allowed) expected += (expected.empty() ? "" : " or ") + join(l);
@@ -143,10 +225,39 @@ void parseMeasurementCsv(const std::string& text, const std::string& file, Measu
                              " samples (line " + std::to_string(s.line.front()) + "); at least 3 are needed");
 }
 
+namespace {
+
+/// `impact_speed_m_s` and `noise: {column: σ}` of the per-trial kinds (oblique_impact): required there,
+/// errors elsewhere; every measured column needs its σ (no silent default), and only those.
+void readPerTrialKeys(const YamlNode& root, const std::string& kind, Measurement& m) {
+    const bool perTrial = !formatOf(kind).optionalColumns.empty();
+    for (const char* key : {"noise", "impact_speed_m_s"})
+        if (!perTrial && root.find(key)) {
+            std::string kinds;
+            for (const std::string& k : diagnosisKindNames())
+                if (!formatOf(k).optionalColumns.empty()) kinds += (kinds.empty() ? "" : " or ") + k;
+            root.at(key, "").fail(std::string(key) + " applies to kind " + kinds + " only, found kind " + kind);
+        }
+    if (!perTrial) return;
+    if (root.find("noise_m") || root.find("noise_deg"))
+        root.at(root.find("noise_m") ? "noise_m" : "noise_deg", "")
+            .fail("kind " + kind + " states the noise per column: noise: {column: sigma}");
+    m.impactSpeed = root.requireDouble("impact_speed_m_s", "impact speed [m/s] of every trial", Range::positive());
+    if (*m.impactSpeed > 100)
+        root.at("impact_speed_m_s", "").fail("expected an impact speed in m/s (<= 100), found " +
+                                             root.at("impact_speed_m_s", "").describe() + " (mm/s? cm/s?)");
+    const YamlNode noise = root.at("noise", "1 sigma uncertainty of each measured column, e.g. {vt_ratio: 0.02}");
+    noise.expectMap(m.rowColumns);
+    for (const std::string& c : m.rowColumns)
+        m.columnNoise[c] = noise.requireDouble(c, "1 sigma uncertainty of column " + c + " in its unit", Range::positive());
+}
+
+}  // namespace
+
 Measurement loadMeasurement(const std::string& path) {
     YamlDocument doc = YamlDocument::fromFile(path);
     const YamlNode root = doc.root();
-    root.expectMap({"kind", "scene", "data", "noise_m", "noise_deg"});
+    root.expectMap({"kind", "scene", "data", "noise_m", "noise_deg", "noise", "impact_speed_m_s"});
     Measurement m;
     m.file = path;
     const std::string kind = root.requireEnum("kind", "kind of measurement", diagnosisKindNames());
@@ -182,6 +293,7 @@ Measurement loadMeasurement(const std::string& path) {
     std::stringstream ss;
     ss << f.rdbuf();
     parseMeasurementCsv(ss.str(), m.dataPath, m);
+    readPerTrialKeys(root, kind, m);
     return m;
 }
 

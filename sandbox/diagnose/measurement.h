@@ -12,9 +12,13 @@
 //   incline      trial,angle_deg[,sled_mass_kg] incipient-motion angles (optionally per-trial body
 //                                              mass), or trial,t,s (sliding distance; docs/diagnose.md)
 //   flow_tracks  track,t,x,y,z or track,t,x,z  flight segments of particles
+//   oblique_impact trial,incidence_deg + any of vt_ratio, vn_ratio, rebound_angle_deg,
+//                contact_rebound_angle_deg, spin_rad_s (an empty field: not measured in that trial);
+//                the measurement file adds impact_speed_m_s and noise: {column: σ} for each column
 // Anything malformed is an InputError naming the file, the row (1-based data row) and its line: missing
 // or unknown columns, a field that is not a finite number, time that does not increase within a
 // series, and values whose size says the units are wrong (millimetres or milliseconds for m and s).
+#include <map>
 #include <optional>
 #include <string>
 #include <vector>
@@ -29,6 +33,14 @@ struct MeasuredSeries {
     std::vector<int> line;     ///< CSV line of each sample (for messages)
 };
 
+/// One trial of a per-trial kind (oblique_impact): a key column (incidence) and measured quantities.
+struct MeasuredRow {
+    std::string id;               ///< trial id as written
+    double key = 0;               ///< the second column (incidence_deg)
+    std::vector<double> values;   ///< one per Measurement::rowColumns; NaN = not measured in this trial
+    int line = 0;                 ///< CSV line
+};
+
 struct Measurement {
     /// The shipped kinds' names, for code that builds a Measurement by hand. A kind is known by its
     /// name in the registry (diagnosis_kinds.cpp), which also says which CSV it reads.
@@ -36,6 +48,7 @@ struct Measurement {
         static constexpr const char* DropTest = "drop_test";
         static constexpr const char* Incline = "incline";
         static constexpr const char* FlowTracks = "flow_tracks";
+        static constexpr const char* ObliqueImpact = "oblique_impact";
     };
     std::string kind = Kind::DropTest;  ///< a registered kind's name
     std::string file;          ///< measurement YAML path
@@ -51,6 +64,14 @@ struct Measurement {
     std::vector<double> angleMass;
     /// incline angles: the CSV line of each angle row (for messages).
     std::vector<int> angleLine;
+    /// Per-trial kinds (DataFormat::optionalColumns): the quantity columns of the header after the key
+    /// column, and one row per trial.
+    std::vector<std::string> rowColumns;
+    std::vector<MeasuredRow> rows;
+    /// oblique_impact: `impact_speed_m_s` (required there, an error elsewhere).
+    std::optional<double> impactSpeed;
+    /// Per-trial kinds: `noise: {column: σ}`, the 1σ uncertainty of each measured column in its unit.
+    std::map<std::string, double> columnNoise;
 };
 
 /// Reads and validates a measurement file and its CSV. Throws InputError.

@@ -37,6 +37,7 @@ PairCoeffs makePairCoeffs(const MaterialDef& a, const MaterialDef& b, const Pair
     c.kineticFriction = p.kineticFriction ? *p.kineticFriction : p.friction;  // hertz_mindlin.h slip weakening
     c.invWeakeningDistance = p.kineticFriction ? 1.0 / p.weakeningDistance : 0.0;
     c.cohesionEnergyDensity = p.cohesionEnergyDensity;
+    c.tangentialStiffnessRatio = p.tangentialStiffnessRatio;  // 0: Mindlin's, hertz_mindlin.h stiffness()
     return c;
 }
 

@@ -37,6 +37,8 @@ struct PairDef {
     double weakeningDistance = 0;           ///< D_c [m] > 0 when kineticFriction is given
     /// Optional `cohesion_energy_density`: attractive normal force k_c π R* δ (hertz_mindlin_epsd2.h).
     double cohesionEnergyDensity = 0;       ///< k_c [J/m³]; 0 = absent
+    /// Optional `tangential_stiffness_ratio`: κ = S_t/S_n of the Mindlin spring (hertz_mindlin.h).
+    double tangentialStiffnessRatio = 0;    ///< κ [-]; 0 = absent (Mindlin's 4 G*/E*)
 };
 
 /// A still fluid around the particles (`fluid:` key; absent = vacuum). Drag on every sphere,

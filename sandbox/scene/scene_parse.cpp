@@ -148,7 +148,7 @@ private:
         const std::vector<YamlNode> items = n.items();
         for (const YamlNode& item : items) {
             item.expectMap({"pair", "restitution", "friction", "rolling_friction", "restitution_model",
-                            "kinetic_friction", "cohesion_energy_density"});
+                            "kinetic_friction", "cohesion_energy_density", "tangential_stiffness_ratio"});
             const YamlNode pair = item.at("pair", "the two material names, e.g. [zirconia, al6061]");
             if (!pair.isSequence() || pair.size() != 2) pair.failExpected("a pair of material names [A, B]");
             const std::vector<YamlNode> ab = pair.items();
@@ -181,6 +181,18 @@ private:
             if (item.find("cohesion_energy_density"))
                 p.cohesionEnergyDensity = item.requireDouble(
                     "cohesion_energy_density", "cohesion energy density k_c [J/m^3] >= 0", Range::nonNegative());
+            if (item.find("tangential_stiffness_ratio")) {
+                // Mindlin's 2(1−ν)/(2−ν) is 2/3–1 for like materials; 0.1–2 covers dissimilar and rough
+                // surfaces, and more is outside what a tangential spring of a real contact can be.
+                p.tangentialStiffnessRatio = item.requireDouble(
+                    "tangential_stiffness_ratio", "tangential-to-normal stiffness ratio S_t/S_n [-] in [0.1, 2]",
+                    Range::closed(0.1, 2.0));
+                // The Thornton branch of the kernel sets its own tangential dashpot from Mindlin's ratio.
+                if (p.yieldVelocity > 0)
+                    item.at("tangential_stiffness_ratio", "").fail(
+                        "tangential_stiffness_ratio cannot be combined with restitution_model on one pair (the "
+                        "velocity-dependent dashpot assumes Mindlin's ratio); remove one of them");
+            }
             scene_.pairs.push_back(p);
             pairNodes_.push_back(pair);
         }

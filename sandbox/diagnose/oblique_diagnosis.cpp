@@ -169,8 +169,9 @@ std::vector<Candidate> ObliqueProblem::candidates(const Split& /*split*/) {
 std::vector<ObliqueRebound> ObliqueProblem::runAll(const ObliqueModel& model, const std::vector<size_t>& which,
                                                    int refine) const {
     std::vector<ObliqueRebound> out(which.size());
+    const PairCoeffs c = sim_.coefficients(model);
     parallelFor(int(which.size()), sim_.slots(), [&](int k, int slot) {
-        out[size_t(k)] = sim_.run(m_.rows[which[size_t(k)]].key, *m_.impactSpeed, model, refine, slot);
+        out[size_t(k)] = sim_.run(m_.rows[which[size_t(k)]].key, *m_.impactSpeed, c, refine, slot);
     });
     return out;
 }

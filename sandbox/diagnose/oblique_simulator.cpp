@@ -45,17 +45,20 @@ ObliqueSimulator::ObliqueSimulator(const Scene& baseline, int slots) : scene_(ba
 
 ObliqueSimulator::~ObliqueSimulator() = default;
 
-ObliqueRebound ObliqueSimulator::run(double incidenceDeg, double speed, const ObliqueModel& model, int refine,
-                                     int slot) const {
-    Simulation& sim = *sims_[size_t(slot)];
-    World& w = sim.world();
+PairCoeffs ObliqueSimulator::coefficients(const ObliqueModel& model) const {
+    const World& w = sims_[0]->world();
     PairDef p = scene_.pairs[pairIndex_];
     if (model.friction) p.friction = *model.friction;
     if (model.restitution) p.restitution = *model.restitution;
     if (model.tangentialStiffnessRatio) p.tangentialStiffnessRatio = *model.tangentialStiffnessRatio;
     if (model.rollingFriction) p.rollingFriction = *model.rollingFriction;
+    return makePairCoeffs(w.materials[size_t(w.material[0])], w.materials[size_t(w.tools[0].material)], p);
+}
+
+ObliqueRebound ObliqueSimulator::run(double incidenceDeg, double speed, const PairCoeffs& c, int refine, int slot) const {
+    Simulation& sim = *sims_[size_t(slot)];
+    World& w = sim.world();
     const int a = w.material[0], bm = w.tools[0].material;
-    const PairCoeffs c = makePairCoeffs(w.materials[size_t(a)], w.materials[size_t(bm)], p);
     w.pairs[size_t(a) * w.nMaterials + size_t(bm)] = c;
     w.pairs[size_t(bm) * w.nMaterials + size_t(a)] = c;
     const Tool& tool = w.tools[0];

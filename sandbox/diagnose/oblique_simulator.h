@@ -15,6 +15,7 @@
 #include <optional>
 #include <vector>
 
+#include "contact_models/contact_types.h"
 #include "sandbox/scene/scene.h"
 
 namespace rasp {
@@ -49,11 +50,13 @@ public:
     ObliqueSimulator(const ObliqueSimulator&) = delete;
     ObliqueSimulator& operator=(const ObliqueSimulator&) = delete;
 
-    /// One trial at incidence θ [deg] in [0, 90) and speed V [m/s] with the given model, at the scene's dt
-    /// divided by `refine`, on the simulation of `slot` (0 ≤ slot < slots()): calls on different slots
-    /// may run at once. The pair coefficients are rebuilt from the model at every call
-    /// (makePairCoeffs: the damping for e, the Mindlin or κ spring).
-    ObliqueRebound run(double incidenceDeg, double speed, const ObliqueModel& model, int refine, int slot) const;
+    /// The sphere–plate coefficients of a model (makePairCoeffs: the damping fitted to e, the Mindlin or κ
+    /// spring). Computed once per model, not per trial: the damping's calibration integrates the contact.
+    PairCoeffs coefficients(const ObliqueModel& model) const;
+    /// One trial at incidence θ [deg] in [0, 90) and speed V [m/s] with the model's coefficients, at the
+    /// scene's dt divided by `refine`, on the simulation of `slot` (0 ≤ slot < slots()): calls on different
+    /// slots may run at once.
+    ObliqueRebound run(double incidenceDeg, double speed, const PairCoeffs& c, int refine, int slot) const;
     int slots() const { return int(sims_.size()); }
 
     const PairDef& baselinePair() const { return scene_.pairs[pairIndex_]; }

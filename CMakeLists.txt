@@ -100,6 +100,7 @@ add_executable(rasp_tests
   tests/test_flow_metrics.cpp
   tests/test_frames.cpp
   tests/test_incline_diagnosis.cpp
+  tests/test_oblique_diagnosis.cpp
   tests/test_io.cpp
   tests/test_main.cpp
   tests/test_measurement.cpp

@@ -103,4 +103,33 @@ inline std::string printResults(int n) {
     return d.str();
 }
 
+/// One frame of a "dump custom N file id x z vz" (sorted by id): time step and per-atom values.
+struct Frame {
+    long long step = 0;
+    std::vector<double> x, z, vz;  ///< per atom, id order
+};
+inline std::vector<Frame> readDump(const std::string& path) {
+    std::ifstream in(path);
+    std::vector<Frame> out;
+    std::string line;
+    while (std::getline(in, line)) {
+        if (line.rfind("ITEM: TIMESTEP", 0) == 0) {
+            out.emplace_back();
+            std::getline(in, line);
+            out.back().step = std::stoll(line);
+        } else if (line.rfind("ITEM: ATOMS", 0) == 0) {
+            continue;
+        } else if (!out.empty() && line.rfind("ITEM:", 0) != 0) {
+            int id = 0;
+            double x = 0, z = 0, vz = 0;
+            if (std::sscanf(line.c_str(), "%d %lf %lf %lf", &id, &x, &z, &vz) == 4) {
+                out.back().x.push_back(x);
+                out.back().z.push_back(z);
+                out.back().vz.push_back(vz);
+            }
+        }
+    }
+    return out;
+}
+
 }  // namespace rasp::test::liggghts

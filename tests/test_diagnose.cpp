@@ -21,6 +21,7 @@
 #include "sandbox/stats/model_selection.h"
 #include "sandbox/scene/scene.h"
 #include "tests/diagnosis_checks.h"
+#include "tests/liggghts_truth.h"
 #include "tests/run_helpers.h"
 #include "tests/temp_dir.h"
 #include "tools/drop_truth.h"
@@ -341,6 +342,63 @@ TEST_CASE("diagnose drop_test: a right cause with a small remaining effect is na
     CHECK(rm["share_of_excess_removed"].get<double>() >= rasp::kExcessRemovedThreshold);
     // e recovered within 0.005, as for the clean offset above (the x drift does not bias z)
     CHECK(candidate(d, "restitution_offset")["parameters"]["restitution"].get<double>() == doctest::Approx(0.55).epsilon(0.01));
+    requireGain(d);
+}
+
+TEST_CASE("diagnose drop_test: a restitution offset hidden in LIGGGHTS drops is found, at the e LIGGGHTS realised") {
+    if (!rasp::test::liggghts::available()) {
+        MESSAGE("skipped: liggghts is not on PATH (Debian package liggghts)");
+        return;
+    }
+    // Independent truth: LIGGGHTS 3.8 (tests/liggghts_truth.h) drops the study's sphere (scenes/drop_test.yaml:
+    // 1 mm zirconia, E = 50 MPa, on Al 6061) from 40–100 mm with input e = 0.55 where the scene says 0.65,
+    // sampled every 0.5 ms (2000 fps) with 20 µm Gaussian noise. LIGGGHTS's dashpot realises an e that is
+    // not its input and depends slightly on the speed; two extra spheres measure it without gravity at 1.2
+    // and 0.5 m/s (the drops' first and later impacts). Tolerance: the fitted e within 0.004 of that
+    // bracket (the speed dependence within a drop, and the DEM's 2e-4). That speed dependence is outside
+    // our vocabulary's constant e, and 2800 held-out samples resolve it: the verdict names the offset with
+    // a residual misfit (issue 20's first failure class, here on data our formulas did not make).
+    rasp::test::TempDir dir("drop_liggghts");
+    rasp::test::liggghts::Pair p{5.0e7, 0.3, 6.89e10, 0.33, 0.55, 0.154, 5e-4, 6000};
+    std::string deck = rasp::test::liggghts::header(p, 1e-6);
+    // a small domain keeps LIGGGHTS's bin grid small (a 0.5 m box made the run 400× slower)
+    const std::string box = "region domain block -0.004 0.004 -0.004 0.02 -0.002 0.4 units box";
+    deck.replace(deck.find("region domain"), deck.find('\n', deck.find("region domain")) - deck.find("region domain"), box);
+    const std::vector<double> heights = {0.0405, 0.0605, 0.0805, 0.1005};
+    for (size_t i = 0; i < heights.size(); ++i)
+        deck += rasp::test::liggghts::sphere(p, int(i) + 1, 0, 0.003 * double(i), heights[i], 0, 0);
+    deck += rasp::test::liggghts::sphere(p, 5, 0, 0.013, 5.01e-4, 0, -1.2);
+    deck += rasp::test::liggghts::sphere(p, 6, 0, 0.017, 5.01e-4, 0, -0.5);
+    deck += "group drops id 1:4\nfix grav drops gravity 9.81 vector 0 0 -1\nfix integr all nve/sphere\n"
+            "dump d all custom 500 " + dir / "dump.txt" + " id x z vz\ndump_modify d sort id\nrun 350000\n";
+    rasp::test::liggghts::run(dir.dir.string(), deck);
+    const auto frames = rasp::test::liggghts::readDump(dir / "dump.txt");
+    REQUIRE(frames.size() > 600);
+    const double eFast = frames.back().vz[4] / 1.2, eSlow = frames.back().vz[5] / 0.5;
+    MESSAGE("LIGGGHTS realised e = " << eFast << " at 1.2 m/s, " << eSlow << " at 0.5 m/s (input 0.55)");
+    rasp::truth::Gauss noise(77);
+    std::ostringstream csv;
+    csv.precision(10);
+    csv << "drop,t,x,z\n";
+    for (size_t i = 0; i < heights.size(); ++i)
+        for (const auto& f : frames)
+            csv << i + 1 << "," << double(f.step) * 1e-6 << "," << f.x[i] + 2e-5 * noise.next() << ","
+                << f.z[i] + 2e-5 * noise.next() << "\n";
+    std::ofstream(dir / "drops.csv") << csv.str();
+    std::ofstream(dir / "m.yaml") << "kind: drop_test\nscene: " << RASP_SOURCE_DIR
+                                  << "/scenes/drop_test.yaml\ndata: drops.csv\nnoise_m: 2.0e-5\n";
+    rasp::DiagnoseOptions o;
+    o.measurementPath = dir / "m.yaml";
+    o.quiet = true;
+    o.resamples = 500;
+    const rasp::Json d = rasp::runDiagnosis(o);
+    INFO(d["verdict_reason"].get<std::string>());
+    CHECK(d["verdict"].get<std::string>() == "restitution_offset");
+    const double e = candidate(d, "restitution_offset")["parameters"]["restitution"].get<double>();
+    MESSAGE("diagnosed e = " << e << ", held-out chi2/dof " << d["residual_misfit"]["heldout_chi2_per_dof"].get<double>());
+    CHECK(d["residual_misfit"]["share_of_excess_removed"].get<double>() >= rasp::kExcessRemovedThreshold);
+    CHECK(e > std::min(eFast, eSlow) - 0.004);
+    CHECK(e < std::max(eFast, eSlow) + 0.004);
     requireGain(d);
 }
 

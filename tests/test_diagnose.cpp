@@ -199,11 +199,11 @@ TEST_CASE("curvature sigmas: the full inverse Hessian for three correlated param
     CHECK(bad.problem.find("not positive definite") != std::string::npos);
 }
 
-TEST_CASE("diagnosis registry lists the three kinds with their data formats") {
+TEST_CASE("diagnosis registry lists the four kinds with their data formats") {
     // One registry (diagnosis_kinds.cpp) serves the measurement loader and the driver.
-    CHECK(rasp::diagnosisKindNames() == std::vector<std::string>{"drop_test", "incline", "flow_tracks"});
+    CHECK(rasp::diagnosisKindNames() == std::vector<std::string>{"drop_test", "incline", "flow_tracks", "oblique_impact"});
     for (const char* name : {rasp::Measurement::Kind::DropTest, rasp::Measurement::Kind::Incline,
-                             rasp::Measurement::Kind::FlowTracks}) {
+                             rasp::Measurement::Kind::FlowTracks, rasp::Measurement::Kind::ObliqueImpact}) {
         INFO(name);
         const rasp::DiagnosisKind* k = rasp::findDiagnosisKind(name);
         REQUIRE(k != nullptr);
@@ -216,6 +216,7 @@ TEST_CASE("diagnosis registry lists the three kinds with their data formats") {
     CHECK(rasp::findDiagnosisKind("drop_test")->data.layouts[0] == std::vector<std::string>{"drop", "t", "x", "z"});
     CHECK(rasp::findDiagnosisKind("incline")->data.angleNoise);
     CHECK_FALSE(rasp::findDiagnosisKind("flow_tracks")->data.angleNoise);
+    CHECK(rasp::findDiagnosisKind("oblique_impact")->data.optionalColumns.size() == 5);
     CHECK(rasp::findDiagnosisKind("drop_tset") == nullptr);
 }
 

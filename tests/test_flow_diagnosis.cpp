@@ -20,6 +20,7 @@
 #include "sandbox/diagnose/measurement.h"
 #include "sandbox/scene/scene.h"
 #include "sandbox/track/track_command.h"
+#include "tests/liggghts_truth.h"
 #include "tests/run_helpers.h"
 #include "tests/temp_dir.h"
 #include "tools/flight_truth.h"
@@ -345,6 +346,51 @@ TEST_CASE("diagnose flow_tracks: tracks in millimetres or milliseconds are error
     CHECK(mm.find("expected about the scene's |g| = 9.81") != std::string::npos);
     CHECK(ms.find("ms.csv: columns t and x,y,z") != std::string::npos);
     CHECK(ms.find("milliseconds?") != std::string::npos);
+}
+
+TEST_CASE("diagnose flow_tracks: vacuum flights computed by LIGGGHTS give none") {
+    if (!rasp::test::liggghts::available()) {
+        MESSAGE("skipped: liggghts is not on PATH (Debian package liggghts)");
+        return;
+    }
+    // Independent truth: LIGGGHTS 3.8's integrator (nve/sphere, fix gravity) flies the launch scene's 30
+    // spheres (scenes/measurements/flow_launch.yaml: their launch states, each in its own 2 mm lane in y so
+    // that none meets another) for 20 ms in vacuum, sampled at 2000 fps with 20 µm Gaussian noise on x and
+    // z. The baseline (vacuum) must agree within the noise: `none` (false-alarm rate 1e-3 by the rule).
+    rasp::test::TempDir dir("flow_liggghts");
+    const rasp::Scene scene = rasp::loadScene(kFlowScene);
+    const auto& launch = scene.particles.at(0).entries;
+    rasp::test::liggghts::Pair p{1.0e7, 0.33, 1.0e7, 0.33, 0.5, 0.5, launch.at(0).radius, 917};
+    std::string deck = rasp::test::liggghts::header(p, 1e-6);
+    // a coarse bin (the spheres never meet) keeps LIGGGHTS's bin grid small over the 10 cm domain
+    deck.replace(deck.find("region domain"), deck.find('\n', deck.find("region domain")) - deck.find("region domain"),
+                 "region domain block -0.05 0.12 -0.002 0.07 -0.12 0.12 units box");
+    deck.replace(deck.find("neighbor 0.0005 bin"), std::string("neighbor 0.0005 bin").size(), "neighbor 0.005 bin");
+    deck.replace(deck.find("fix wall all"), deck.find('\n', deck.find("fix wall all")) - deck.find("fix wall all"), "");
+    for (size_t i = 0; i < launch.size(); ++i) {
+        const auto& e = launch[i];
+        deck += rasp::test::liggghts::sphere(p, int(i) + 1, e.position.x(), 0.002 * double(i), e.position.z(), e.velocity.x(),
+                                            e.velocity.z());
+    }
+    deck += "fix grav all gravity 9.81 vector 0 0 -1\nfix integr all nve/sphere\ndump d all custom 500 " + dir / "dump.txt" +
+            " id x z vz\ndump_modify d sort id\nrun 20000\n";
+    rasp::test::liggghts::run(dir.dir.string(), deck);
+    const auto frames = rasp::test::liggghts::readDump(dir / "dump.txt");
+    REQUIRE(frames.size() == 41);
+    rasp::truth::Gauss noise(91);
+    std::ostringstream csv;
+    csv.precision(10);
+    csv << "track,t,x,z\n";
+    for (size_t i = 0; i < launch.size(); ++i)
+        for (const auto& f : frames) {
+            REQUIRE(f.x.size() == launch.size());
+            csv << i + 1 << "," << double(f.step) * 1e-6 << "," << f.x[i] + 2e-5 * noise.next() << ","
+                << f.z[i] + 2e-5 * noise.next() << "\n";
+        }
+    std::ofstream(dir / "tracks.csv") << csv.str();
+    const rasp::Json d = diagnoseTracks(dir, dir / "tracks.csv", 2e-5, "liggghts");
+    INFO(d["verdict_reason"].get<std::string>());
+    CHECK(d["verdict"].get<std::string>() == "none");
 }
 
 TEST_CASE("tracker: flow_launch's camera films 30 flights and the default --max-step links all 30") {

@@ -79,10 +79,11 @@ TEST_CASE("oblique_impact measurement: header, units, ranges and the measurement
     CHECK(loadError(dir, "kind: oblique_impact\nscene: " + kKharazScene +
                              "\ndata: data.csv\nimpact_speed_m_s: 3.9\nnoise: {vt_ratio: 0.02, spin_rad_s: 5}\n", csv)
               .find("spin_rad_s") != std::string::npos);
-    // impact_speed_m_s belongs to oblique_impact only
+    // impact_speed_m_s belongs to oblique_impact only, noise_m to the other kinds
     CHECK(loadError(dir, "kind: drop_test\nscene: " + kKharazScene + "\ndata: data.csv\nimpact_speed_m_s: 3.9\n",
                     "drop,t,z\n1,0,0.1\n1,0.1,0.05\n1,0.2,0.01\n")
-              .find("applies to kind oblique_impact only") != std::string::npos);
+              .find("unknown key 'impact_speed_m_s'") != std::string::npos);
+    CHECK(loadError(dir, ok + "noise_m: 2.0e-5\n", csv).find("unknown key 'noise_m'") != std::string::npos);
 }
 
 TEST_CASE("oblique_impact baseline: one sphere and one plane, else an error naming the scene") {
@@ -190,6 +191,8 @@ TEST_CASE("diagnose oblique_impact: a friction offset hidden in LIGGGHTS impacts
     INFO(d["verdict_reason"].get<std::string>());
     CHECK(d["verdict"].get<std::string>() == "friction_offset");
     const rasp::Json& c = rasp::test::candidate(d, "friction_offset");
+    MESSAGE("LIGGGHTS mu = 0.15, diagnosed " << c["parameters"]["friction"].get<double>() << " +- "
+                                             << c["uncertainty_1sigma"]["friction"].get<double>());
     CHECK(std::abs(c["parameters"]["friction"].get<double>() - 0.15) <
           0.03 * 0.15 + 3 * c["uncertainty_1sigma"]["friction"].get<double>());
     rasp::test::requireGain(d);

@@ -118,17 +118,18 @@ InclineProblem::InclineProblem(const Measurement& m)
     estimateNumericalError();
 }
 
-/// Onset angles below the tilt's start are impossible (the plate was never that low, and a body that
-/// slides at the start angle gives that angle): such data are in radians, or from another protocol.
+/// Onset angles well below the tilt's start are impossible (the plate was never that low; a body that
+/// slides at the start gives about the start angle, with the trial noise either side): below half the
+/// start angle the data are in radians (8.7° is 0.15 rad), or from another protocol.
 void checkAnglesAboveStart(const Measurement& m, double startDeg) {
     for (size_t i = 0; i < m.angles.size(); ++i) {
         const double a = m.angles[i].second;
-        if (a >= startDeg) continue;
+        if (a >= 0.5 * startDeg) continue;
         char b[200];
         std::snprintf(b, sizeof b, "%.6g", a);
         const double asDeg = a * 180.0 / kPi;
         std::string hint;
-        if (a < 0.5 * kPi && asDeg >= startDeg) {
+        if (a < 0.5 * kPi && asDeg >= 0.5 * startDeg) {
             char h[160];
             std::snprintf(h, sizeof h, " (radians? %.6g rad = %.4g deg; the column is in degrees)", a, asDeg);
             hint = h;
@@ -136,8 +137,8 @@ void checkAnglesAboveStart(const Measurement& m, double startDeg) {
         char s[64];
         std::snprintf(s, sizeof s, "%.6g", startDeg);
         throw InputError(m.dataPath + ":" + std::to_string(m.angleLine[i]) + " (trial " + m.angles[i].first +
-                         "), column angle_deg: expected an onset angle at or above the baseline's tilt start " + s +
-                         " deg (scene " + m.scenePath + "), found " + b + hint);
+                         "), column angle_deg: expected an onset angle near or above the baseline's tilt start " + s +
+                         " deg (at least half of it; scene " + m.scenePath + "), found " + b + hint);
     }
 }
 

@@ -227,21 +227,10 @@ void parseMeasurementCsv(const std::string& text, const std::string& file, Measu
 
 namespace {
 
-/// `impact_speed_m_s` and `noise: {column: σ}` of the per-trial kinds (oblique_impact): required there,
-/// errors elsewhere; every measured column needs its σ (no silent default), and only those.
+/// `impact_speed_m_s` and `noise: {column: σ}` of the per-trial kinds (oblique_impact), required there
+/// (other kinds do not accept the keys); every measured column needs its σ (no silent default), and only those.
 void readPerTrialKeys(const YamlNode& root, const std::string& kind, Measurement& m) {
-    const bool perTrial = !formatOf(kind).optionalColumns.empty();
-    for (const char* key : {"noise", "impact_speed_m_s"})
-        if (!perTrial && root.find(key)) {
-            std::string kinds;
-            for (const std::string& k : diagnosisKindNames())
-                if (!formatOf(k).optionalColumns.empty()) kinds += (kinds.empty() ? "" : " or ") + k;
-            root.at(key, "").fail(std::string(key) + " applies to kind " + kinds + " only, found kind " + kind);
-        }
-    if (!perTrial) return;
-    if (root.find("noise_m") || root.find("noise_deg"))
-        root.at(root.find("noise_m") ? "noise_m" : "noise_deg", "")
-            .fail("kind " + kind + " states the noise per column: noise: {column: sigma}");
+    if (formatOf(kind).optionalColumns.empty()) return;  // the other kinds' key list has neither (loadMeasurement)
     m.impactSpeed = root.requireDouble("impact_speed_m_s", "impact speed [m/s] of every trial", Range::positive());
     if (*m.impactSpeed > 100)
         root.at("impact_speed_m_s", "").fail("expected an impact speed in m/s (<= 100), found " +
@@ -257,10 +246,13 @@ void readPerTrialKeys(const YamlNode& root, const std::string& kind, Measurement
 Measurement loadMeasurement(const std::string& path) {
     YamlDocument doc = YamlDocument::fromFile(path);
     const YamlNode root = doc.root();
-    root.expectMap({"kind", "scene", "data", "noise_m", "noise_deg", "noise", "impact_speed_m_s"});
     Measurement m;
     m.file = path;
     const std::string kind = root.requireEnum("kind", "kind of measurement", diagnosisKindNames());
+    // Keys by kind: the per-trial kinds (oblique_impact) state the impact speed and a noise per column.
+    std::vector<std::string> keys = {"kind", "scene", "data", "noise_m", "noise_deg"};
+    if (!formatOf(kind).optionalColumns.empty()) keys = {"kind", "scene", "data", "noise", "impact_speed_m_s"};
+    root.expectMap(keys);
     m.kind = kind;
     const fs::path dir = fs::path(path).parent_path();
     // The scene: relative to the measurement file, else to the working directory (repository examples

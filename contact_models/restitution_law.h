@@ -19,9 +19,4 @@ namespace rasp {
 /// e_Th(v) of Thornton (1997) eq. 41 for impact speed v ≥ 0 and yield velocity vy > 0 [m/s]; 1 for v ≤ vy.
 double thorntonRestitution(double v, double vy);
 
-/// β ≤ 0 that makes the clamped Hertz contact rebound with restitution e (table lookup, linear
-/// interpolation in the dimensionless damping ζ = −√5 β; |e_out − e| < 2e-4 for e in [0.02, 1]).
-/// e ≥ 1 gives 0; e below the table's range gives the table's smallest e.
-double dampingBetaFromTable(double e);
-
 }  // namespace rasp

@@ -21,6 +21,7 @@
 #include "sandbox/stats/model_selection.h"
 #include "sandbox/scene/scene.h"
 #include "tests/diagnosis_checks.h"
+#include "tests/liggghts_truth.h"
 #include "tests/run_helpers.h"
 #include "tests/temp_dir.h"
 #include "tools/drop_truth.h"
@@ -53,11 +54,18 @@ TEST_CASE("Thornton restitution: continuous at the yield velocity, Johnson's v^-
     CHECK(rasp::thorntonRestitution(2.0, 0.01) < rasp::thorntonRestitution(1.0, 0.01));
 }
 
-TEST_CASE("damping table reproduces the exact clamped-Hertz restitution") {
-    // The table (restitution_law.cpp) against the RK4 integration of the dimensionless contact.
+TEST_CASE("discrete damping table inverts the dimensionless contact within 1e-4 at every step size") {
+    // The table (restitution_calibration.cpp) against direct runs of the contact it tabulates: the exact
+    // (RK4) contact at h = 0 and the velocity-Verlet contact at 20, 10 and 8 steps per contact, between
+    // the table's columns (h = 0.0502 ... 0.3961 are not multiples of its 5e-4 spacing).
     for (double e : {0.1, 0.3, 0.5, 0.65, 0.8, 0.95}) {
-        const double zeta = -std::sqrt(5.0) * rasp::dampingBetaFromTable(e);
-        CHECK(rasp::clampedHertzRestitution(zeta) == doctest::Approx(e).epsilon(2e-4));
+        INFO("e " << e);
+        const double z0 = -std::sqrt(5.0) * rasp::discreteDampingBeta(e, 0.0);
+        CHECK(rasp::clampedHertzRestitution(z0) == doctest::Approx(e).epsilon(1e-4));
+        for (double h : {0.0502, 0.16023, 0.32041, 0.3961}) {
+            const double z = -std::sqrt(5.0) * rasp::discreteDampingBeta(e, h);
+            CHECK(rasp::discreteClampedRestitution(z, h) == doctest::Approx(e).epsilon(1e-4));
+        }
     }
 }
 
@@ -94,7 +102,7 @@ TEST_CASE("drop simulator matches an independent RK4 truth in flight with drag, 
     CHECK(eOut == doctest::Approx(0.9 * rasp::thorntonRestitution(b.impactSpeeds[0], 0.02)).epsilon(1e-3));
 }
 
-TEST_CASE("verdict rule: none, a winner, Occam between nested candidates, ambiguity") {
+TEST_CASE("verdict rule: none, a winner, Occam, ambiguous, residual misfit, unexplained") {
     rasp::CandidateScore base{"baseline", 0, 2000, 1000, 1200, 1000};
     // consistent baseline: none, whatever the candidates say
     CHECK(rasp::decideVerdict(base, {{"a", 1, 990, 1000, 1000, 999}}, 1010, 1000).cause == "none");
@@ -104,12 +112,34 @@ TEST_CASE("verdict rule: none, a winner, Occam between nested candidates, ambigu
     // nested: a 2-parameter candidate within the margin of the 1-parameter one loses to it
     const std::vector<rasp::CandidateScore> nested = {{"a", 1, 990, 1000, 1000, 999}, {"c", 2, 985, 1000, 1000, 998}};
     CHECK(rasp::decideVerdict(base, nested, 3200, 2000).cause == "a");
-    // two 1-parameter candidates the data cannot tell apart
-    const std::vector<rasp::CandidateScore> amb = {{"a", 1, 990, 1000, 1000, 999}, {"b", 1, 995, 1000, 1000, 999}};
-    CHECK(rasp::decideVerdict(base, amb, 3200, 2000).cause == "unexplained");
-    // best candidate inconsistent on held-out data
+    // two 1-parameter candidates the data cannot tell apart, both explaining the held-out data: ambiguous,
+    // reported together (lowest BIC first)
+    const std::vector<rasp::CandidateScore> amb = {{"a", 1, 995, 1000, 1000, 999}, {"b", 1, 990, 1000, 1000, 999}};
+    const rasp::Verdict va = rasp::decideVerdict(base, amb, 3200, 2000);
+    CHECK(va.cause == "ambiguous");
+    CHECK(va.tied == std::vector<int>{1, 0});
+    CHECK(va.winner == -1);
+    // tied on training data, but only one explains the held-out data: the held-out test separates them
+    const std::vector<rasp::CandidateScore> ambBad = {{"a", 1, 990, 1000, 1000, 999}, {"b", 1, 995, 1000, 1190, 999}};
+    CHECK(rasp::decideVerdict(base, ambBad, 3200, 2000).cause == "a");
+    // best candidate inconsistent on held-out data and removing little of the excess (1200 − 1000 = 200
+    // → 1190 − 999 = 191: 4.5 %)
     const std::vector<rasp::CandidateScore> bad = {{"a", 1, 990, 1000, 1190, 999}};
     CHECK(rasp::decideVerdict(base, bad, 3200, 2000).cause == "unexplained");
+    // no BIC gain above the margin: unexplained whatever the held-out data say
+    const std::vector<rasp::CandidateScore> weak = {{"a", 1, 1985, 1000, 1000, 999}};
+    CHECK(rasp::decideVerdict(base, weak, 3200, 2000).cause == "unexplained");
+    // many samples, a nearly-right model: held-out chi2/dof 2.0 fails the exact test, but the baseline's
+    // held-out excess (2e6 − 45000) is 97.7 % removed ((90000 − 45000)/(1.955e6)): named, with a residual misfit
+    const rasp::CandidateScore big{"baseline", 0, 2e6, 90000, 2e6, 45000};
+    const std::vector<rasp::CandidateScore> near = {{"a", 1, 90000, 90000, 90000, 44999}};
+    const rasp::Verdict vn = rasp::decideVerdict(big, near, 4e6, 90000);
+    CHECK(vn.cause == "a");
+    CHECK(vn.residualMisfit);
+    CHECK(rasp::shareOfExcessRemoved(big, near[0]) == doctest::Approx(1 - 45001.0 / 1955000.0).epsilon(1e-12));
+    // the same but removing only 80 % of the excess: not named
+    const std::vector<rasp::CandidateScore> part = {{"a", 1, 436000, 90000, 436000, 44999}};
+    CHECK(rasp::decideVerdict(big, part, 4e6, 90000).cause == "unexplained");
     // chi2 quantile vs the tabulated χ²_0.999(100) = 149.45 (Abramowitz & Stegun 26.8)
     CHECK(rasp::chi2Quantile(100, 0.999) == doctest::Approx(149.45).epsilon(0.005));
 }
@@ -176,11 +206,11 @@ TEST_CASE("curvature sigmas: the full inverse Hessian for three correlated param
     CHECK(bad.problem.find("not positive definite") != std::string::npos);
 }
 
-TEST_CASE("diagnosis registry lists the three kinds with their data formats") {
+TEST_CASE("diagnosis registry lists the four kinds with their data formats") {
     // One registry (diagnosis_kinds.cpp) serves the measurement loader and the driver.
-    CHECK(rasp::diagnosisKindNames() == std::vector<std::string>{"drop_test", "incline", "flow_tracks"});
+    CHECK(rasp::diagnosisKindNames() == std::vector<std::string>{"drop_test", "incline", "flow_tracks", "oblique_impact"});
     for (const char* name : {rasp::Measurement::Kind::DropTest, rasp::Measurement::Kind::Incline,
-                             rasp::Measurement::Kind::FlowTracks}) {
+                             rasp::Measurement::Kind::FlowTracks, rasp::Measurement::Kind::ObliqueImpact}) {
         INFO(name);
         const rasp::DiagnosisKind* k = rasp::findDiagnosisKind(name);
         REQUIRE(k != nullptr);
@@ -193,6 +223,7 @@ TEST_CASE("diagnosis registry lists the three kinds with their data formats") {
     CHECK(rasp::findDiagnosisKind("drop_test")->data.layouts[0] == std::vector<std::string>{"drop", "t", "x", "z"});
     CHECK(rasp::findDiagnosisKind("incline")->data.angleNoise);
     CHECK_FALSE(rasp::findDiagnosisKind("flow_tracks")->data.angleNoise);
+    CHECK(rasp::findDiagnosisKind("oblique_impact")->data.optionalColumns.size() == 5);
     CHECK(rasp::findDiagnosisKind("drop_tset") == nullptr);
 }
 
@@ -299,6 +330,84 @@ TEST_CASE("diagnose drop_test: an effect outside the vocabulary gives unexplaine
         INFO("trial " << trial << ": " << d["verdict_reason"].get<std::string>());
         CHECK(d["verdict"].get<std::string>() == "unexplained");
     }
+}
+
+TEST_CASE("diagnose drop_test: a right cause with a small remaining effect is named with its residual misfit" *
+          doctest::skip(rasp::test::quickMode())) {
+    // Failure class 1 of issue 20: a restitution offset (e = 0.55 against the scene's 0.65) plus a small
+    // sideways acceleration no candidate has. The data are the independent RK4 truth (tools/drop_truth.h,
+    // not the DEM). restitution_offset removes nearly all of the baseline's held-out excess misfit but an
+    // exact χ² test fails on the x drift; the verdict names it with residual_misfit, not `unexplained`.
+    rasp::truth::DropTruth p;
+    p.restitution = 0.55;
+    p.extraAx = 0.004;  // ½ a t² = 0.25 mm (12 σ) after 0.35 s: far above the noise, far below the bounce misfit
+    const rasp::Json d = diagnoseTruth(p, 15, "residual");
+    INFO(d["verdict_reason"].get<std::string>());
+    CHECK(d["verdict"].get<std::string>() == "restitution_offset");
+    const rasp::Json& rm = d["residual_misfit"];
+    CHECK_FALSE(rm["within_noise"].get<bool>());
+    CHECK(rm["heldout_chi2_per_dof"].get<double>() > 1.1);
+    CHECK(rm["share_of_excess_removed"].get<double>() >= rasp::kExcessRemovedThreshold);
+    // e recovered within 0.005, as for the clean offset above (the x drift does not bias z)
+    CHECK(candidate(d, "restitution_offset")["parameters"]["restitution"].get<double>() == doctest::Approx(0.55).epsilon(0.01));
+    requireGain(d);
+}
+
+TEST_CASE("diagnose drop_test: a restitution offset hidden in LIGGGHTS drops is found, at the e LIGGGHTS realised") {
+    if (!rasp::test::liggghts::available()) {
+        MESSAGE("skipped: liggghts is not on PATH (Debian package liggghts)");
+        return;
+    }
+    // Independent truth: LIGGGHTS 3.8 (tests/liggghts_truth.h) drops the study's sphere (scenes/drop_test.yaml:
+    // 1 mm zirconia, E = 50 MPa, on Al 6061) from 40–100 mm with input e = 0.55 where the scene says 0.65,
+    // sampled every 0.5 ms (2000 fps) with 20 µm Gaussian noise. LIGGGHTS's dashpot realises an e that is
+    // not its input and depends slightly on the speed; two extra spheres measure it without gravity at 1.2
+    // and 0.5 m/s (the drops' first and later impacts). Tolerance: the fitted e within 0.004 of that
+    // bracket (the speed dependence within a drop, and the DEM's 2e-4). That speed dependence is outside
+    // our vocabulary's constant e, and 2800 held-out samples resolve it: the verdict names the offset with
+    // a residual misfit (issue 20's first failure class, here on data our formulas did not make).
+    rasp::test::TempDir dir("drop_liggghts");
+    rasp::test::liggghts::Pair p{5.0e7, 0.3, 6.89e10, 0.33, 0.55, 0.154, 5e-4, 6000};
+    std::string deck = rasp::test::liggghts::header(p, 1e-6);
+    // a small domain keeps LIGGGHTS's bin grid small (a 0.5 m box made the run 400× slower)
+    const std::string box = "region domain block -0.004 0.004 -0.004 0.02 -0.002 0.4 units box";
+    deck.replace(deck.find("region domain"), deck.find('\n', deck.find("region domain")) - deck.find("region domain"), box);
+    const std::vector<double> heights = {0.0405, 0.0605, 0.0805, 0.1005};
+    for (size_t i = 0; i < heights.size(); ++i)
+        deck += rasp::test::liggghts::sphere(p, int(i) + 1, 0, 0.003 * double(i), heights[i], 0, 0);
+    deck += rasp::test::liggghts::sphere(p, 5, 0, 0.013, 5.01e-4, 0, -1.2);
+    deck += rasp::test::liggghts::sphere(p, 6, 0, 0.017, 5.01e-4, 0, -0.5);
+    deck += "group drops id 1:4\nfix grav drops gravity 9.81 vector 0 0 -1\nfix integr all nve/sphere\n"
+            "dump d all custom 500 " + dir / "dump.txt" + " id x z vz\ndump_modify d sort id\nrun 350000\n";
+    rasp::test::liggghts::run(dir.dir.string(), deck);
+    const auto frames = rasp::test::liggghts::readDump(dir / "dump.txt");
+    REQUIRE(frames.size() > 600);
+    const double eFast = frames.back().vz[4] / 1.2, eSlow = frames.back().vz[5] / 0.5;
+    MESSAGE("LIGGGHTS realised e = " << eFast << " at 1.2 m/s, " << eSlow << " at 0.5 m/s (input 0.55)");
+    rasp::truth::Gauss noise(77);
+    std::ostringstream csv;
+    csv.precision(10);
+    csv << "drop,t,x,z\n";
+    for (size_t i = 0; i < heights.size(); ++i)
+        for (const auto& f : frames)
+            csv << i + 1 << "," << double(f.step) * 1e-6 << "," << f.x[i] + 2e-5 * noise.next() << ","
+                << f.z[i] + 2e-5 * noise.next() << "\n";
+    std::ofstream(dir / "drops.csv") << csv.str();
+    std::ofstream(dir / "m.yaml") << "kind: drop_test\nscene: " << RASP_SOURCE_DIR
+                                  << "/scenes/drop_test.yaml\ndata: drops.csv\nnoise_m: 2.0e-5\n";
+    rasp::DiagnoseOptions o;
+    o.measurementPath = dir / "m.yaml";
+    o.quiet = true;
+    o.resamples = 500;
+    const rasp::Json d = rasp::runDiagnosis(o);
+    INFO(d["verdict_reason"].get<std::string>());
+    CHECK(d["verdict"].get<std::string>() == "restitution_offset");
+    const double e = candidate(d, "restitution_offset")["parameters"]["restitution"].get<double>();
+    MESSAGE("diagnosed e = " << e << ", held-out chi2/dof " << d["residual_misfit"]["heldout_chi2_per_dof"].get<double>());
+    CHECK(d["residual_misfit"]["share_of_excess_removed"].get<double>() >= rasp::kExcessRemovedThreshold);
+    CHECK(e > std::min(eFast, eSlow) - 0.004);
+    CHECK(e < std::max(eFast, eSlow) + 0.004);
+    requireGain(d);
 }
 
 TEST_CASE("diagnose command writes diagnosis.json with the documented fields, diagnosis.md and the plots") {

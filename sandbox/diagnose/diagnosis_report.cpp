@@ -1,5 +1,7 @@
 #include "sandbox/diagnose/diagnosis_report.h"
 
+#include "sandbox/diagnose/diagnosis_decision.h"
+
 #include <cmath>
 #include <cstdio>
 #include <sstream>
@@ -24,11 +26,19 @@ std::string diagnosisMarkdown(const Json& d, const DiagnosisKind& kind) {
     o << "Measurement `" << d["measurement"].get<std::string>() << "`, baseline scene `" << d["scene"].get<std::string>()
       << "`, data `" << d["data"].get<std::string>() << "`.\n\n";
     o << "**Verdict: `" << d["verdict"].get<std::string>() << "`** — " << d["verdict_reason"].get<std::string>() << ".\n\n";
+    o << decisionSentence(d);
     // Residual unit: µm for tracked positions; degrees for incline angle data (kind incline).
-    const bool deg = d.contains("residual_unit") && d["residual_unit"].get<std::string>() == "deg";
-    const double scale = deg ? 1.0 : 1e6;
-    const char* unit = deg ? "°" : "µm";
-    if (deg)
+    const std::string residualUnit = d.contains("residual_unit") ? d["residual_unit"].get<std::string>() : "m";
+    const bool deg = residualUnit == "deg";
+    // oblique_impact: columns of different units, residuals counted in units of each column's σ.
+    const bool sig = residualUnit == "sigma";
+    const double scale = deg || sig ? 1.0 : 1e6;
+    const char* unit = deg ? "°" : sig ? "σ" : "µm";
+    if (sig) {
+        o << "Noise per column (stated):";
+        for (const auto& [k, v] : d["noise"].items()) o << " " << k << " σ = " << fmt(v.get<double>(), "%.3g") << ";";
+        o << " residuals and rmse are in units of each column's σ.\n\n";
+    } else if (deg)
         o << "Angle noise σ = " << fmt(d["noise_deg"].get<double>(), "%.3f") << "° (" << d["noise_source"].get<std::string>()
           << "; the pooled spread of repeated trials is " << fmt(d["noise_estimated_deg"].get<double>(), "%.3f") << "°).\n\n";
     else
@@ -52,8 +62,14 @@ std::string diagnosisMarkdown(const Json& d, const DiagnosisKind& kind) {
         for (const auto& [k, v] : c["parameters"].items()) {
             if (!ps.empty()) ps += ", ";
             ps += k + " = " + fmt(v.get<double>());
+            const Json* iv = findMember(c, "interval_1sigma");
+            const Json* range = iv ? findMember(*iv, k) : nullptr;
             if (const Json* s = findMember(c["uncertainty_1sigma"], k))
-                ps += s->is_number() ? " ± " + fmt(s->get<double>(), "%.2g") : s->is_string() ? " (at bound)" : " (no σ)";
+                ps += s->is_number() ? " ± " + fmt(s->get<double>(), "%.2g")
+                      : range        ? std::string(s->is_string() ? " (at bound;" : " (no σ;") + " 1σ interval [" +
+                                    fmt((*range)[0].get<double>()) + ", " + fmt((*range)[1].get<double>()) + "])"
+                      : s->is_string() ? " (at bound)"
+                                       : " (no σ)";
         }
         o << "| " << c["cause"].get<std::string>() << " | " << ps << " | " << fmt(c["train_chi2_per_dof"].get<double>(), "%.3f")
           << " | " << fmt(c["delta_bic_vs_baseline"].get<double>(), "%.1f") << " | "

@@ -3,7 +3,6 @@
 #include <algorithm>
 #include <cmath>
 
-
 namespace rasp {
 
 double thorntonRestitution(double v, double vy) {

@@ -79,6 +79,7 @@ add_subdirectory(sandbox/diagnose layers/sandbox_diagnose)
 add_subdirectory(sandbox/sweep layers/sandbox_sweep)
 add_subdirectory(sandbox/compare layers/sandbox_compare)
 add_subdirectory(sandbox/track layers/sandbox_track)
+add_subdirectory(sandbox/interop layers/sandbox_interop)
 add_subdirectory(sandbox/cli layers/sandbox_cli)
 
 # Synthetic measured drop tests from an independent truth (tools/drop_truth.h), for docs/diagnose.md.
@@ -101,6 +102,7 @@ add_executable(rasp_tests
   tests/test_frames.cpp
   tests/test_incline_diagnosis.cpp
   tests/test_io.cpp
+  tests/test_liggghts_parity.cpp
   tests/test_main.cpp
   tests/test_measurement.cpp
   tests/test_mesh.cpp

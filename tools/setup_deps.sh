@@ -5,6 +5,9 @@ PKGS=(build-essential cmake pkg-config git libbullet-dev libeigen3-dev libassimp
       libyaml-cpp-dev nlohmann-json3-dev libcli11-dev doctest-dev ffmpeg libpng-dev python3 python3-matplotlib
       libopenmpi-dev openmpi-bin)
 PKGS+=(libboost-math-dev)
+# LIGGGHTS 3.8 (/usr/bin/liggghts): runs the decks of `sandbox export liggghts` and the parity tests
+# (tests/test_liggghts_parity.cpp, docs/scale-out.md); bench/liggghts.sh uses it too.
+PKGS+=(liggghts)
 missing=()
 for p in "${PKGS[@]}"; do
   dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed" || missing+=("$p")

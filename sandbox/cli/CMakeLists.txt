@@ -6,6 +6,7 @@ add_library(rasp_cli STATIC
   command_line.cpp
   compare_options.cpp
   diagnose_options.cpp
+  liggghts_options.cpp
   make_cutter_options.cpp
   render_options.cpp
   run_options.cpp
@@ -15,7 +16,7 @@ add_library(rasp_cli STATIC
   command_line.h
   command_options.h
 )
-target_link_libraries(rasp_cli PUBLIC rasp_run rasp_diagnose rasp_sweep rasp_compare rasp_track PRIVATE CLI11::CLI11)
+target_link_libraries(rasp_cli PUBLIC rasp_run rasp_diagnose rasp_sweep rasp_compare rasp_track rasp_interop PRIVATE CLI11::CLI11)
 add_executable(sandbox main.cpp)
 target_link_libraries(sandbox PRIVATE rasp_cli)
 # The README calls build/sandbox

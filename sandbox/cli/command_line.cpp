@@ -51,6 +51,8 @@ void buildApp(CLI::App& app, CommandLine& cl) {
     addTrackCommand(app, cl.track);
     addDiagnoseCommand(app, cl.diagnose);
     addMakeCutterCommand(app, cl.makeCutter);
+    addExportCommand(app, cl.exportLiggghts);
+    addImportCommand(app, cl.importLiggghts);
     app.add_subcommand("version", "print the version (as --version)");
 }
 
@@ -104,6 +106,8 @@ int runCommand(const CommandLine& cl) {
         if (c == "track") return trackCommand(cl.track);
         if (c == "diagnose") return diagnoseCommand(cl.diagnose);
         if (c == "make-cutter") return makePartCommand(cl.makeCutter);
+        if (c == "export") return exportLiggghts(cl.exportLiggghts);
+        if (c == "import") return importLiggghts(cl.importLiggghts);
         std::fprintf(stderr, "sandbox: unknown command '%s'\n", c.c_str());
         return 2;
     } catch (const InputError& e) {

@@ -9,6 +9,7 @@
 #include "sandbox/compare/compare_command.h"
 #include "sandbox/diagnose/diagnose_command.h"
 #include "sandbox/geometry/part_generator.h"
+#include "sandbox/interop/liggghts_commands.h"
 #include "sandbox/run/run_command.h"
 #include "sandbox/sweep/sweep_command.h"
 #include "sandbox/track/track_command.h"
@@ -18,7 +19,7 @@ namespace rasp::cli {
 /// What a command line asks for: the command's name and its options. Only the struct of that command
 /// is filled; the others keep their defaults.
 struct CommandLine {
-    std::string command;  ///< "run", "check", "compare", "sweep", "diagnose", "track", "render", "make-cutter", "version"
+    std::string command;  ///< "run", "check", "compare", "sweep", "diagnose", "track", "render", "make-cutter", "export", "import", "version"
     RunOptions run;
     CheckOptions check;
     CompareOptions compare;
@@ -27,6 +28,8 @@ struct CommandLine {
     TrackOptions track;
     RenderOptions render;
     MakePartOptions makeCutter;
+    LiggghtsExportOptions exportLiggghts;  ///< `export liggghts`
+    LiggghtsImportOptions importLiggghts;  ///< `import liggghts`
 };
 
 /// The end of parsing: either run `CommandLine::command`, or stop with `exitCode` (0 after --help or

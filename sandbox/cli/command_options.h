@@ -13,6 +13,7 @@
 #include "sandbox/compare/compare_command.h"
 #include "sandbox/diagnose/diagnose_command.h"
 #include "sandbox/geometry/part_generator.h"
+#include "sandbox/interop/liggghts_commands.h"
 #include "sandbox/run/run_command.h"
 #include "sandbox/sweep/sweep_command.h"
 #include "sandbox/track/track_command.h"
@@ -28,6 +29,8 @@ void addDiagnoseCommand(CLI::App& app, DiagnoseOptions& o);
 void addTrackCommand(CLI::App& app, TrackOptions& o);
 void addRenderCommand(CLI::App& app, RenderOptions& o);
 void addMakeCutterCommand(CLI::App& app, MakePartOptions& o);
+void addExportCommand(CLI::App& app, LiggghtsExportOptions& o);
+void addImportCommand(CLI::App& app, LiggghtsImportOptions& o);
 
 // --- value checks: the message names what was expected and what was found (CLI11 puts the option's
 // name in front). They check the text before CLI11 converts it, so that "3x", "1e3", "010" or "true"

@@ -1,0 +1,14 @@
+#pragma once
+// What of a scene a LIGGGHTS 3.8 (LIGGGHTS-PUBLIC) input deck cannot say. The export refuses such a
+// scene with an error naming the key, rather than writing a deck that silently simulates something else.
+#include "sandbox/scene/scene.h"
+
+namespace rasp {
+
+/// Throws InputError "FILE:LINE (key.path): ..." for the first key LIGGGHTS cannot express: a contact
+/// model other than hertz_mindlin(_epsd2), Thornton's restitution law, slip-weakening friction, cohesion,
+/// fluid drag, clumps (LIGGGHTS-PUBLIC has no multisphere) and the settling phase (an open-ended run
+/// until a kinetic-energy threshold; a settled bed is exported through `file: {scene: ...}` instead).
+void requireLiggghtsExpressible(const Scene& scene);
+
+}  // namespace rasp

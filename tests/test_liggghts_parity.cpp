@@ -60,9 +60,11 @@ RoundTrip roundTrip(const test::TempDir& tmp, const std::string& scene, const st
     e.overrides = sets;
     e.quiet = true;
     REQUIRE(exportLiggghts(e) == 0);
-    // --oversubscribe: CI machines have 2 cores, and may have fewer free slots; we run as root in CI
+    // --oversubscribe: CI machines have 2 cores, and may have fewer free slots; we run as root in CI.
+    // The screen output is discarded here, not switched off: LIGGGHTS 3.8 crashes reading a mesh with
+    // `-screen none` (it prints the mesh summary to a null screen).
     const ExitStatus st = runProgram({"mpirun", "-np", "2", "--oversubscribe", "--allow-run-as-root", "liggghts", "-in",
-                                      deck + "/in.liggghts", "-log", deck + "/log.liggghts", "-var", "d", deck, "-screen", "none"},
+                                      deck + "/in.liggghts", "-log", deck + "/log.liggghts", "-var", "d", deck},
                                      ChildStdout::Discard);
     REQUIRE_MESSAGE(st.ok(), describeExit("mpirun liggghts", st) << "; see " << deck << "/log.liggghts");
     LiggghtsImportOptions i;
@@ -124,8 +126,14 @@ double rel(double a, double b) { return std::abs(a - b) / std::max(std::abs(a), 
 TEST_CASE("liggghts parity: drop test restitution (scenes/drop_test.yaml)") {
     if (liggghtsMissing()) return;
     test::TempDir tmp("liggghts_drop");
-    // the bounce is at 0.101 s; stop soon after it (the experiment is complete at 0.1011 s)
-    const RoundTrip r = roundTrip(tmp, "scenes/drop_test.yaml", {"time.duration=0.103", "output.vtk_interval=0.01"});
+    // The 50 mm fall (101 000 steps) would cost LIGGGHTS on two ranks a minute of MPI round trips; the
+    // sphere starts instead 3 µm above the plate at the free-fall speed from 50 mm, sqrt(2 g h), and the
+    // run ends 0.3 ms later, after the 71 µs contact.
+    const double v0 = std::sqrt(2 * 9.81 * 0.05);
+    const RoundTrip r = roundTrip(tmp, "scenes/drop_test.yaml",
+                                  {"particles.0.list.spheres.0.position=[0, 0, 0.000503]",
+                                   "particles.0.list.spheres.0.velocity=[0, 0, " + std::to_string(-v0) + "]",
+                                   "time.duration=0.0003", "output.vtk_interval=0.0001", "output.restart_interval=0"});
     const Json& a = r.oursSummary["experiment"];
     const Json& b = r.theirsSummary["experiment"];
     REQUIRE(b["complete"].get<double>() == 1);
@@ -136,9 +144,8 @@ TEST_CASE("liggghts parity: drop test restitution (scenes/drop_test.yaml)") {
     // steps per contact make the discrete-time error of either code a few 1e-4 in e.
     CHECK(std::abs(eTheirs - 0.65) <= 0.005);
     CHECK(std::abs(eTheirs - eOurs) <= 0.005);
-    // the impact speed is free fall over 50 mm, sqrt(2 g h) = 0.9904 m/s, in both (0.1 %: the fall's
-    // discretisation is exact to O(dt), the contact start to one step)
-    CHECK(std::abs(b["impact_speed"].get<double>() - std::sqrt(2 * 9.81 * 0.05)) <= 1e-3 * 0.9904);
+    // both see the impact at the start speed (gravity adds 3e-5 m/s over the 3 µm gap)
+    CHECK(std::abs(b["impact_speed"].get<double>() - a["impact_speed"].get<double>()) <= 1e-6);
 }
 
 TEST_CASE("liggghts parity: Chung & Ooi test 4, oblique impact at 45 degrees (scenes/chung_ooi/)") {
@@ -164,6 +171,58 @@ TEST_CASE("liggghts parity: Chung & Ooi test 4, oblique impact at 45 degrees (sc
     CHECK(rel(a.v.z(), b.v.z()) <= 2e-3);
     CHECK(rel(a.v.x(), b.v.x()) <= 2e-3);
     CHECK(rel(a.w.y(), b.w.y()) <= 2e-3);
+}
+
+namespace {
+
+double meanHeight(const std::vector<State>& ps) {
+    double z = 0;
+    for (const State& p : ps) z += p.x.z();
+    return z / double(ps.size());
+}
+
+/// Lines of a text file (the same tool_loads.csv format in both folders is part of what is tested).
+size_t lineCount(const std::string& path) {
+    std::ifstream f(path);
+    size_t n = 0;
+    for (std::string l; std::getline(f, l);) ++n;
+    return n;
+}
+
+}  // namespace
+
+TEST_CASE("liggghts parity: a small cutter scene, torque and flow metrics (scenes/liggghts/paddle_small.yaml)") {
+    if (liggghtsMissing()) return;
+    test::TempDir tmp("liggghts_paddle");
+    const RoundTrip r = roundTrip(tmp, "scenes/liggghts/paddle_small.yaml", {});
+    // The imported folder has our run's files, in our formats: one tool_loads.csv row per tool and load
+    // interval, the VTK series, metrics.json.
+    CHECK(lineCount(r.theirs + "/tool_loads.csv") == lineCount(r.ours + "/tool_loads.csv"));
+    CHECK(lineCount(r.theirs + "/particles.pvd") == lineCount(r.ours + "/particles.pvd"));
+    CHECK(r.theirsSummary["particles"] == r.oursSummary["particles"]);
+    const Json mo = readJsonFile(r.ours + "/metrics.json"), ml = readJsonFile(r.theirs + "/metrics.json");
+
+    // A granular flow is chaotic: the two codes' trajectories agree for the first few milliseconds of
+    // the paddle's turn (the load rows at 41-46 ms agree to a few per cent) and then part, as two runs of
+    // our own code with different fill seeds do. What must agree is the statistics, to within the spread
+    // of those seeds. Measured with our engine over fill seeds 22-26 (relative standard deviations):
+    // mean paddle torque 10 %, cuttings 10 %, their mean speed 4.5 %, mean elevation 1.8 deg, mean final
+    // height 1.6 %. The tolerances are three of those standard deviations.
+    const Vec3 axis(0, 1, 0);
+    const double tq = meanAxialTorque(r.ours, "paddle", axis, 0.04), tl = meanAxialTorque(r.theirs, "paddle", axis, 0.04);
+    const double no = mo["cuttings"]["count"].get<double>(), nl = ml["cuttings"]["count"].get<double>();
+    const double so = mo["metrics"]["speed"]["mean"].get<double>(), sl = ml["metrics"]["speed"]["mean"].get<double>();
+    const double eo = mo["metrics"]["elevation"]["mean"].get<double>(), el = ml["metrics"]["elevation"]["mean"].get<double>();
+    const double zo = meanHeight(finalParticles(r.ours)), zl = meanHeight(finalParticles(r.theirs));
+    MESSAGE("paddle: mean torque ours " << tq << " N m, LIGGGHTS " << tl << "; cuttings " << no << " / " << nl << "; mean speed "
+                                        << so << " / " << sl << " m/s; mean elevation " << eo << " / " << el
+                                        << " deg; mean height " << zo << " / " << zl << " m");
+    CHECK(tq < 0);  // the bed resists the turn (positive rpm about +y)
+    CHECK(rel(tq, tl) <= 0.30);
+    CHECK(rel(no, nl) <= 0.30);
+    CHECK(rel(so, sl) <= 0.15);
+    CHECK(std::abs(eo - el) <= 6.0);
+    CHECK(rel(zo, zl) <= 0.05);
 }
 
 }  // namespace rasp

@@ -41,7 +41,11 @@ std::string g17(double v) {
 }
 std::string vec(const Vec3& v) { return g17(v.x()) + " " + g17(v.y()) + " " + g17(v.z()); }
 
-long long stepOf(double t, double dt) { return std::llround(t / dt); }
+/// The step at time t; "never" (stop = 1e300 s) becomes a step after any run, not an overflow.
+long long stepOf(double t, double dt) {
+    const double k = t / dt;
+    return k < 1e18 ? std::llround(k) : (long long)1e18;
+}
 
 /// The time interval [begin, end) a motion moves in, from its start, stop and limit (as toolPoseAt
 /// evaluates them: the limit is reached at start + limit / rate).

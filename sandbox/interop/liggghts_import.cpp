@@ -210,8 +210,19 @@ int importLiggghts(const LiggghtsImportOptions& o) {
 
     // The dumps in step order, replayed through the run's observers: VTK series, flow metrics.
     VtkSeries vtk(w, o.outDir);
+    // The flow metrics see one "step" per dump: their window, load bins and crossing interpolation are
+    // in steps of the observer's dt, which is the dump interval here (docs/scale-out.md, "Metrics").
+    const double frameDt = double(dumpEvery) * dt;
+    auto asFrame = [&](auto&& observe) {
+        const long long step = w.step;
+        w.dt = frameDt;
+        w.step = std::llround(double(step) / double(dumpEvery));
+        observe();
+        w.dt = dt;
+        w.step = step;
+    };
     std::unique_ptr<FlowMetrics> metrics;
-    if (scene.metrics.enabled) metrics = std::make_unique<FlowMetrics>(w, scene.metrics);
+    if (scene.metrics.enabled) asFrame([&] { metrics = std::make_unique<FlowMetrics>(w, scene.metrics); });
     std::vector<long long> stepsWithDump = dumpSteps(dumpEvery, steps);
     for (size_t k = 0; k < stepsWithDump.size(); ++k) {
         char name[64];
@@ -222,10 +233,7 @@ int importLiggghts(const LiggghtsImportOptions& o) {
             throw InputError(path + ":2: expected step " + std::to_string(stepsWithDump[k]) + ", found " + std::to_string(d.step));
         setState(w, d, dt);
         for (size_t t = 0; t < w.tools.size(); ++t) std::tie(w.tools[t].force, w.tools[t].torque) = loads.at(t, d.step);
-        if (metrics) {
-            if (k == 0) metrics->start(w);
-            else metrics->afterStep(w);
-        }
+        if (metrics) asFrame([&] { k == 0 ? metrics->start(w) : metrics->afterStep(w); });
         vtk.write(w);
     }
     const std::string finalPath = dir + "/" + f::kFinalDump;
@@ -234,12 +242,12 @@ int importLiggghts(const LiggghtsImportOptions& o) {
         throw InputError(finalPath + ":2: expected the final step " + std::to_string(steps) + ", found " + std::to_string(fin.step));
     setState(w, fin, dt);
     if (stepsWithDump.back() != steps) {
-        if (metrics) metrics->afterStep(w);
+        if (metrics) asFrame([&] { metrics->afterStep(w); });
         vtk.write(w);
     }
     writeFileAtomic(o.outDir + "/particles_final.csv", finalCsv(w));
     if (metrics) {
-        metrics->write(w, scene.name, o.outDir);
+        asFrame([&] { metrics->write(w, scene.name, o.outDir); });
         if (o.plots && scene.output.plots) {
             const std::string failed = runPlotScript("plot_metrics.py", {o.outDir}, o.quiet);
             if (!failed.empty()) std::fprintf(stderr, "[import] warning: plotting failed; metrics.json is complete: %s\n", failed.c_str());

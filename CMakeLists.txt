@@ -102,6 +102,7 @@ add_executable(rasp_tests
   tests/test_frames.cpp
   tests/test_incline_diagnosis.cpp
   tests/test_io.cpp
+  tests/test_liggghts_interop.cpp
   tests/test_liggghts_parity.cpp
   tests/test_main.cpp
   tests/test_measurement.cpp

@@ -177,7 +177,14 @@ std::vector<TrajectorySample> readDropFile(const std::string& path, long long st
 int importLiggghts(const LiggghtsImportOptions& o) {
     const std::string dir = o.exportDir;
     const std::string manPath = dir + "/" + f::kManifest;
-    const Json man = readJsonFile(manPath);
+    if (!std::filesystem::is_regular_file(manPath))
+        throw InputError(manPath + ": missing: '" + dir + "' is not a folder written by `sandbox export liggghts`");
+    Json man;
+    try {
+        man = readJsonFile(manPath);
+    } catch (const std::runtime_error& e) {  // a syntax error: the message names the line and column
+        throw InputError(e.what());
+    }
     if (member(man, "format", manPath) != "rasp-dem liggghts export 1")
         throw InputError(manPath + ": format: expected 'rasp-dem liggghts export 1', found " + member(man, "format", manPath).dump());
     const long long steps = member(man, "steps", manPath).get<long long>();

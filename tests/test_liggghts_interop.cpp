@@ -77,6 +77,13 @@ TEST_CASE("liggghts export: a scene key LIGGGHTS cannot express is an error nami
                                                   "    friction: 0.154\n    kinetic_friction: {coefficient: 0.1, weakening_distance: 1.0e-4}\n");
         CHECK_CONTAINS(exportError(scene, tmp / "deck"), "(interactions.1.kinetic_friction)");
     }
+    SUBCASE("a restitution so low that LIGGGHTS would need coefficientRestitution <= 0.05") {
+        const std::string scene = dropTestVariant(tmp, "    restitution: 0.65       # the study's drop test, 0.65 ± 0.05\n",
+                                                  "    restitution: 0.2\n");
+        const std::string m = exportError(scene, tmp / "deck");
+        CHECK_CONTAINS(m, scene + ":19 (interactions.1.restitution)");
+        CHECK_CONTAINS(m, "above 0.05");
+    }
     SUBCASE("fluid drag") {
         const std::string scene = dropTestVariant(tmp, "gravity: [0, 0, -9.81]\n", "gravity: [0, 0, -9.81]\nfluid: {density: 1.204, viscosity: 1.81e-5}\n");
         CHECK_CONTAINS(exportError(scene, tmp / "deck"), scene + ":7 (fluid)");

@@ -12,7 +12,7 @@ namespace rasp {
 
 int exportLiggghts(const LiggghtsExportOptions& o) {
     Scene scene = loadScene(o.scenePath, o.overrides);
-    requireLiggghtsExpressible(scene);
+    requireLiggghtsExpressible(scene, o.overrides);
     prepareSceneBeds(scene, o.quiet);
     // The world as our run starts it: fills generated, the bed loaded and carved, meshes placed. Its
     // particles become the data file, so both codes start from the same bits.

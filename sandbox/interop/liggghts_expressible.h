@@ -1,6 +1,9 @@
 #pragma once
 // What of a scene a LIGGGHTS 3.8 (LIGGGHTS-PUBLIC) input deck cannot say. The export refuses such a
 // scene with an error naming the key, rather than writing a deck that silently simulates something else.
+#include <string>
+#include <vector>
+
 #include "sandbox/scene/scene.h"
 
 namespace rasp {
@@ -9,6 +12,7 @@ namespace rasp {
 /// model other than hertz_mindlin(_epsd2), Thornton's restitution law, slip-weakening friction, cohesion,
 /// fluid drag, clumps (LIGGGHTS-PUBLIC has no multisphere) and the settling phase (an open-ended run
 /// until a kinetic-energy threshold; a settled bed is exported through `file: {scene: ...}` instead).
-void requireLiggghtsExpressible(const Scene& scene);
+/// `overrides` are the --set options the scene was loaded with (an error names the one that set the key).
+void requireLiggghtsExpressible(const Scene& scene, const std::vector<std::string>& overrides = {});
 
 }  // namespace rasp

@@ -28,7 +28,12 @@ bool isIndex(const std::string& s) {
 
 }  // namespace
 
-std::string sceneKeyWhere(const Scene& scene, const std::string& keyPath) {
+std::string sceneKeyWhere(const Scene& scene, const std::string& keyPath, const std::vector<std::string>& overrides) {
+    // the last override that wrote the key or a map above it decides the value (they apply in order)
+    for (auto it = overrides.rbegin(); it != overrides.rend(); ++it) {
+        const std::string path = it->substr(0, it->find('='));
+        if (keyPath == path || keyPath.rfind(path + ".", 0) == 0) return scene.file + ", --set '" + *it + "' (" + keyPath + ")";
+    }
     const std::string fallback = scene.file + " (" + keyPath + ")";
     try {
         const YamlDocument doc = YamlDocument::fromFile(scene.file);

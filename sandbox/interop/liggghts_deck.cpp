@@ -12,6 +12,7 @@
 
 #include "sandbox/core/atomic_file.h"
 #include "sandbox/core/build_info.h"
+#include "render/camera/camera.h"
 #include "sandbox/core/json.h"
 #include "sandbox/geometry/mesh_collider.h"
 #include "sandbox/interop/liggghts_readme.h"
@@ -204,6 +205,25 @@ std::string pairMatrix(const Scene& s, const World& w, double PairDef::*field, b
     return out;
 }
 
+/// Every step at which one of the scene's cameras renders a sub-frame within the run (the schedule of
+/// FrameRecorder: frame k at k / fps, its sub-frames from subframeTimes, each at the nearest step).
+std::set<long long> cameraFrameSteps(const Scene& s, long long steps) {
+    std::set<long long> out;
+    for (const CameraDef& c : s.cameras)
+        for (long long k = 0;; ++k) {
+            bool inside = false;
+            for (double t : subframeTimes(c, double(k) / c.fps)) {
+                const long long step = std::max(0LL, std::llround(t / s.time.dt));
+                if (step <= steps) {
+                    out.insert(step);
+                    inside = true;
+                }
+            }
+            if (!inside) break;
+        }
+    return out;
+}
+
 long long everySteps(double interval, double dt) {
     return interval > 0 ? std::max(1LL, std::llround(interval / dt)) : 0;
 }
@@ -367,6 +387,18 @@ void writeLiggghtsDeck(const Scene& s, const World& w, const std::string& sceneP
     // set of moving tools is its own `run`. Translation is defined before rotation, so the rotation's
     // origin is carried along with the translated mesh (the axis point moves with the tool, as ours).
     const std::vector<MotionSegment> segs = motionSegments(w, steps);
+    // Camera frames: the particles at each step a camera renders (render/frames/frame_recorder.h: a
+    // sub-frame at the step nearest its time), each a `write_dump` between runs, so that the import
+    // renders the frames of our run (and saves their states for `sandbox render`).
+    const std::set<long long> frames = cameraFrameSteps(s, steps);
+    const std::string frameCols = "id x y z vx vy vz omegax omegay omegaz radius";
+    const std::string frameFormat = "\"%d %.17g %.17g %.17g %.17g %.17g %.17g %.17g %.17g %.17g %.17g\"";
+    auto frameDump = [&](long long step) {
+        d += "write_dump all custom ${d}/" + std::string(f::kDumpDir) + "/frame_" + std::to_string(step) + ".dump " + frameCols +
+             " modify sort id format " + frameFormat + "\n";
+    };
+    int runs = 0;
+    if (frames.count(0)) frameDump(0);
     for (size_t si = 0; si < segs.size(); ++si) {
         const MotionSegment& sg = segs[si];
         const double t0 = double(sg.firstStep) * s.time.dt;
@@ -384,7 +416,18 @@ void writeLiggghtsDeck(const Scene& s, const World& w, const std::string& sceneP
             }
             fixes.push_back(fid);
         }
-        d += "run " + std::to_string(sg.lastStep - sg.firstStep) + "\n";
+        // run.html: `pre no` skips the setup when nothing changed since the previous run (a frame dump)
+        long long at = sg.firstStep;
+        for (auto it = frames.upper_bound(sg.firstStep); it != frames.end() && *it <= sg.lastStep; ++it) {
+            d += "run " + std::to_string(*it - at) + (at == sg.firstStep ? "" : " pre no") + "\n";
+            frameDump(*it);
+            at = *it;
+            ++runs;
+        }
+        if (at < sg.lastStep) {
+            d += "run " + std::to_string(sg.lastStep - at) + (at == sg.firstStep ? "" : " pre no") + "\n";
+            ++runs;
+        }
         for (auto it = fixes.rbegin(); it != fixes.rend(); ++it) d += "unfix " + *it + "\n";
     }
     d += "write_dump all custom ${d}/" + std::string(f::kFinalDump) + " " + cols + " modify sort id format " + format + "\n";
@@ -402,7 +445,8 @@ void writeLiggghtsDeck(const Scene& s, const World& w, const std::string& sceneP
     man["particles"] = int64_t(w.size());
     man["dump_every"] = dumpEvery;
     man["load_every"] = loadEvery;
-    man["runs"] = int64_t(segs.size());
+    man["runs"] = runs;
+    man["frame_steps"] = std::vector<long long>(frames.begin(), frames.end());
     man["tools"] = tools;
     man["drop_test"] = drop;
     Json map = Json::array();

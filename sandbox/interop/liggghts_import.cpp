@@ -7,7 +7,9 @@
 #include <cstdio>
 #include <filesystem>
 #include <memory>
+#include <set>
 
+#include "render/frames/frame_recorder.h"
 #include "sandbox/core/atomic_file.h"
 #include "sandbox/core/build_info.h"
 #include "sandbox/core/errors.h"
@@ -230,28 +232,38 @@ int importLiggghts(const LiggghtsImportOptions& o) {
     };
     std::unique_ptr<FlowMetrics> metrics;
     if (scene.metrics.enabled) asFrame([&] { metrics = std::make_unique<FlowMetrics>(w, scene.metrics); });
-    std::vector<long long> stepsWithDump = dumpSteps(dumpEvery, steps);
-    for (size_t k = 0; k < stepsWithDump.size(); ++k) {
-        char name[64];
-        std::snprintf(name, sizeof name, "/particles_%lld.dump", stepsWithDump[k]);
-        const std::string path = dir + "/" + f::kDumpDir + name;
+    // Camera frames (the deck dumps the particles at every step a camera renders): rendered as our run
+    // renders them, with their states saved for `sandbox render OUT`.
+    std::unique_ptr<FrameRecorder> frames;
+    const std::vector<long long> frameSteps = member(man, "frame_steps", manPath).get<std::vector<long long>>();
+    if (!scene.cameras.empty()) frames = std::make_unique<FrameRecorder>(scene.cameras, w, o.outDir, scene.output.frameStates);
+    const std::vector<long long> vtkSteps = dumpSteps(dumpEvery, steps);
+    std::set<long long> events(vtkSteps.begin(), vtkSteps.end());
+    if (frames) events.insert(frameSteps.begin(), frameSteps.end());
+    const std::set<long long> isVtk(vtkSteps.begin(), vtkSteps.end()), isFrame(frameSteps.begin(), frameSteps.end());
+    for (const long long step : events) {
+        const std::string path = dir + "/" + f::kDumpDir + (isVtk.count(step) ? "/particles_" : "/frame_") + std::to_string(step) + ".dump";
         const DumpFrame d = readDumpFrame(path, atoms);
-        if (d.step != stepsWithDump[k])
-            throw InputError(path + ":2: expected step " + std::to_string(stepsWithDump[k]) + ", found " + std::to_string(d.step));
+        if (d.step != step) throw InputError(path + ":2: expected step " + std::to_string(step) + ", found " + std::to_string(d.step));
         setState(w, d, dt);
         for (size_t t = 0; t < w.tools.size(); ++t) std::tie(w.tools[t].force, w.tools[t].torque) = loads.at(t, d.step);
-        if (metrics) asFrame([&] { k == 0 ? metrics->start(w) : metrics->afterStep(w); });
-        vtk.write(w);
+        if (isVtk.count(step)) {
+            if (metrics) asFrame([&] { step == 0 ? metrics->start(w) : metrics->afterStep(w); });
+            vtk.write(w);
+        }
+        if (frames && step == 0) frames->start(w);
+        else if (frames && isFrame.count(step)) frames->afterStep(w);
     }
     const std::string finalPath = dir + "/" + f::kFinalDump;
     const DumpFrame fin = readDumpFrame(finalPath, atoms);
     if (fin.step != steps)
         throw InputError(finalPath + ":2: expected the final step " + std::to_string(steps) + ", found " + std::to_string(fin.step));
     setState(w, fin, dt);
-    if (stepsWithDump.back() != steps) {
+    if (vtkSteps.back() != steps) {
         if (metrics) asFrame([&] { metrics->afterStep(w); });
         vtk.write(w);
     }
+    if (frames) frames->encodeVideos(o.quiet);
     writeFileAtomic(o.outDir + "/particles_final.csv", finalCsv(w));
     if (metrics) {
         asFrame([&] { metrics->write(w, scene.name, o.outDir); });
@@ -282,6 +294,7 @@ int importLiggghts(const LiggghtsImportOptions& o) {
     j["step_loop_wall_time_s"] = log.loopSeconds;
     j["particle_steps_per_second"] = double(log.steps) * double(w.size()) / std::max(log.loopSeconds, 1e-9);
     j["kinetic_energy"] = kineticEnergy(w);
+    if (frames) j["frames"]["written"] = int64_t(frames->framesWritten());
     const Json& drop = member(man, "drop_test", manPath);
     if (!drop.is_null()) {
         const int p = drop["particle"].get<int>();

@@ -42,7 +42,7 @@ TEST_CASE("cli: --help of the program and of every command exits 0 and lists the
     const Parsed top = parse({"--help"});
     CHECK(top.outcome.exitCode == 0);
     CHECK_FALSE(top.outcome.run);
-    for (const char* c : {"run", "check", "compare", "render", "sweep", "track", "diagnose", "make-cutter", "version"})
+    for (const char* c : {"run", "check", "compare", "render", "sweep", "track", "diagnose", "make-cutter", "export", "import", "version"})
         CHECK_MESSAGE(contains(top.outcome.output, c), c);
     CHECK(contains(top.outcome.output, "--version"));
 
@@ -126,6 +126,31 @@ TEST_CASE("cli: unknown options, unknown commands and missing arguments are refu
     // The program itself: the same refusal, as its exit code, without running anything.
     const char* argv[] = {"sandbox", "sweep", "s.yaml", "-o", "out", "-j", "3x"};
     CHECK(rasp::cli::runCommandLine(7, argv) == 2);
+}
+
+TEST_CASE("cli: export liggghts and import liggghts") {
+    Parsed e = parse({"export", "liggghts", "s.yaml", "-o", "deck", "--set", "time.dt=1e-6", "--quiet"});
+    REQUIRE(e.outcome.run);
+    CHECK(e.cl.command == "export");
+    CHECK(e.cl.exportLiggghts.scenePath == "s.yaml");
+    CHECK(e.cl.exportLiggghts.outDir == "deck");
+    CHECK(e.cl.exportLiggghts.overrides == std::vector<std::string>{"time.dt=1e-6"});
+    CHECK(e.cl.exportLiggghts.quiet);
+    Parsed i = parse({"import", "liggghts", "scenes", "-o", "out", "--no-plots"});
+    REQUIRE(i.outcome.run);
+    CHECK(i.cl.command == "import");
+    CHECK(i.cl.importLiggghts.exportDir == "scenes");
+    CHECK(i.cl.importLiggghts.outDir == "out");
+    CHECK_FALSE(i.cl.importLiggghts.plots);
+    for (const char* c : {"export", "import"}) {
+        const Parsed h = parse({c, "liggghts", "--help"});
+        CHECK(h.outcome.exitCode == 0);
+        CHECK_MESSAGE(contains(h.outcome.output, std::string("Usage: sandbox ") + c + " liggghts"), h.outcome.output);
+        CHECK(contains(h.outcome.output, "-o,--out"));
+    }
+    checkRejected({"export", "liggghts", "s.yaml"}, {"--out", "required"});
+    checkRejected({"export", "s.yaml", "-o", "deck"}, {"subcommand is required", "sandbox export --help"});  // no format
+    checkRejected({"import", "liggghts", "no_such_folder", "-o", "out"}, {"no_such_folder"});
 }
 
 TEST_CASE("cli: valid command lines fill the options structs") {

@@ -193,6 +193,10 @@ size_t lineCount(const std::string& path) {
 
 TEST_CASE("liggghts parity: a small cutter scene, torque and flow metrics (scenes/liggghts/paddle_small.yaml)") {
     if (liggghtsMissing()) return;
+    if (test::quickMode()) {  // the sanitizer build: our 6 M particle-steps would take minutes there
+        MESSAGE("skipped: RASP_TEST_QUICK is set (the Release build runs this test)");
+        return;
+    }
     test::TempDir tmp("liggghts_paddle");
     const RoundTrip r = roundTrip(tmp, "scenes/liggghts/paddle_small.yaml", {});
     // The imported folder has our run's files, in our formats: one tool_loads.csv row per tool and load

@@ -54,6 +54,12 @@ void requireLiggghtsExpressible(const Scene& s, const std::vector<std::string>& 
                "a deck runs a fixed number of steps, not until a kinetic-energy threshold; settle the bed "
                "once as a bed scene and load it with `particles: - file: {scene: BED.yaml}` (the cached bed "
                "is exported as the data file)");
+    if (s.experiment.kind == ExperimentDef::Kind::DropTest)
+        for (const ToolDef& t : s.tools)
+            if (t.name == s.experiment.tool && t.shape != ToolDef::Shape::Plane)
+                refuse("experiment.drop_test.tool",
+                       "the import measures the bounce from the dropped sphere's track against a plane; expected a "
+                       "plane tool, found '" + t.name + "', a mesh");
     if (s.experiment.kind == ExperimentDef::Kind::InclinedPlane)
         refuse("experiment.inclined_plane", "the sled is a clump (see clumps)");
 }

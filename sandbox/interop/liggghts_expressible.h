@@ -12,6 +12,7 @@ namespace rasp {
 /// model other than hertz_mindlin(_epsd2), Thornton's restitution law, slip-weakening friction, cohesion,
 /// fluid drag, clumps (LIGGGHTS-PUBLIC has no multisphere) and the settling phase (an open-ended run
 /// until a kinetic-energy threshold; a settled bed is exported through `file: {scene: ...}` instead).
+/// Also a drop test onto a mesh tool: the import measures the bounce against a plane only.
 /// `overrides` are the --set options the scene was loaded with (an error names the one that set the key).
 void requireLiggghtsExpressible(const Scene& scene, const std::vector<std::string>& overrides = {});
 

@@ -241,11 +241,13 @@ int importLiggghts(const LiggghtsImportOptions& o) {
     std::set<long long> events(vtkSteps.begin(), vtkSteps.end());
     if (frames) events.insert(frameSteps.begin(), frameSteps.end());
     const std::set<long long> isVtk(vtkSteps.begin(), vtkSteps.end()), isFrame(frameSteps.begin(), frameSteps.end());
+    std::vector<Vec3> initialVelocity;  // the drop test needs the dropped sphere's velocity at t = 0
     for (const long long step : events) {
         const std::string path = dir + "/" + f::kDumpDir + (isVtk.count(step) ? "/particles_" : "/frame_") + std::to_string(step) + ".dump";
         const DumpFrame d = readDumpFrame(path, atoms);
         if (d.step != step) throw InputError(path + ":2: expected step " + std::to_string(step) + ", found " + std::to_string(d.step));
         setState(w, d, dt);
+        if (step == 0) initialVelocity = w.v;
         for (size_t t = 0; t < w.tools.size(); ++t) std::tie(w.tools[t].force, w.tools[t].torque) = loads.at(t, d.step);
         if (isVtk.count(step)) {
             if (metrics) asFrame([&] { step == 0 ? metrics->start(w) : metrics->afterStep(w); });
@@ -301,8 +303,7 @@ int importLiggghts(const LiggghtsImportOptions& o) {
         const std::string tool = drop["tool"].get<std::string>();
         auto it = std::find_if(w.tools.begin(), w.tools.end(), [&](const Tool& t) { return t.def.name == tool; });
         if (it == w.tools.end()) throw InputError(manPath + ": drop_test.tool: no tool '" + tool + "' in the scene");
-        const Simulation initial(scene);  // the t = 0 velocity of the dropped sphere (the world above is at the end now)
-        const auto res = replayDropTest(readDropFile(dir + "/" + drop["file"].get<std::string>(), steps), initial.world().v[size_t(p)],
+        const auto res = replayDropTest(readDropFile(dir + "/" + drop["file"].get<std::string>(), steps), initialVelocity.at(size_t(p)),
                                         w.radius[size_t(p)], *it, dt);
         Json e = Json::object();
         e["kind"] = "drop_test";

@@ -10,15 +10,15 @@
 #include <cstdlib>
 #include <set>
 
+#include "contact_models/restitution_calibration.h"
+#include "render/camera/camera.h"
 #include "sandbox/core/atomic_file.h"
 #include "sandbox/core/build_info.h"
-#include "render/camera/camera.h"
 #include "sandbox/core/json.h"
 #include "sandbox/geometry/mesh_collider.h"
+#include "sandbox/geometry/tri_mesh.h"
 #include "sandbox/interop/liggghts_readme.h"
 #include "sandbox/interop/liggghts_restitution.h"
-#include "sandbox/geometry/tri_mesh.h"
-#include "contact_models/restitution_calibration.h"
 
 namespace rasp {
 
@@ -328,7 +328,8 @@ void writeLiggghtsDeck(const Scene& s, const World& w, const std::string& sceneP
         d += "fix gravi all gravity " + g17(w.gravity.norm()) + " vector " + vec(w.gravity.normalized()) + "\n";
 
     // Tools: every tool is a mesh (planes as square patches), so that each has its load (fix_mesh_surface.html,
-    // mesh/surface/stress: force and torque about reference_point, which the move/mesh fixes carry along).
+    // mesh/surface/stress: force and torque about reference_point, which the move/mesh fixes carry along;
+    // the torque is r × F without the rolling couple: docs/scale-out.md).
     Json tools = Json::array();
     std::string meshList;
     for (size_t k = 0; k < w.tools.size(); ++k) {

@@ -101,9 +101,9 @@ std::string asciiStl(const TriMesh& m, const std::string& name) {
     return s + "endsolid " + name + "\n";
 }
 
-/// The simulation box: LIGGGHTS needs a finite one (boundary f f f), and an atom that leaves it is lost
-/// (an error: `thermo_modify lost error`). It holds the particles, and every tool over its whole motion
-/// (sampled), with a margin for particles thrown off; planes become patches as wide as the content.
+/// The initial simulation box (the deck's `boundary m m m` grows it with the particles, never below it):
+/// the particles, and every tool over its whole motion (sampled), with a margin; planes become patches as
+/// wide as the content. An atom lost all the same is an error (`thermo_modify lost error`).
 struct Domain {
     Aabb box;
     Vec3 patchCentre = Vec3::Zero();
@@ -291,7 +291,9 @@ void writeLiggghtsDeck(const Scene& s, const World& w, const std::string& sceneP
     d += "# LIGGGHTS 3.8 input deck of scene '" + s.name + "', written by `sandbox export liggghts` (rasp-dem " + gitVersion() + ").\n";
     d += "# Run in this folder: mpirun -np 2 liggghts -in " + std::string(f::kDeck) + " -log " + f::kLog + "\n";
     d += "# Import the results: sandbox import liggghts THIS_FOLDER -o OUT (README.md). SI units throughout.\n";
-    d += "atom_style      granular\natom_modify     map array\nboundary        f f f\nnewton          off\n";
+    // boundary m m m (boundary.html): the box shrink-wraps the particles but never below the data file's
+    // box, so cuttings thrown metres high are followed as in our unbounded world instead of being lost
+    d += "atom_style      granular\natom_modify     map array\nboundary        m m m\nnewton          off\n";
     d += "communicate     single vel yes\nunits           si\n";
     // Every path is under ${d}, the folder (default: the working directory), so that the deck also runs
     // from elsewhere with `-var d FOLDER` (an index variable given on the command line wins: variable.html).

@@ -117,10 +117,11 @@ TEST_CASE("tangential_stiffness_ratio: Mindlin's 4 G*/E* by default, kappa S_n w
     p.friction = 0.092;
     rasp::ContactGeometry g{rasp::Vec3::UnitZ(), 1e-6, 2.5e-3, 2.6e-4, 2.5e-3, 0, rasp::Vec3::Zero(), rasp::Vec3::Zero()};
     const rasp::PairCoeffs mindlin = rasp::makePairCoeffs(a, b, p);
-    const auto k0 = rasp::hertz_mindlin::stiffness(mindlin, g);
+    const auto k0 = rasp::hertz_mindlin::stiffness(mindlin, g, g.overlap, mindlin.dampFactor);
     CHECK(k0.st == doctest::Approx(8 * mindlin.gStar * std::sqrt(2.5e-9)).epsilon(1e-12));
     p.tangentialStiffnessRatio = 0.6;
-    const auto k1 = rasp::hertz_mindlin::stiffness(rasp::makePairCoeffs(a, b, p), g);
+    const rasp::PairCoeffs kappa = rasp::makePairCoeffs(a, b, p);
+    const auto k1 = rasp::hertz_mindlin::stiffness(kappa, g, g.overlap, kappa.dampFactor);
     CHECK(k1.st == doctest::Approx(0.6 * 2 * mindlin.eStar * std::sqrt(2.5e-9)).epsilon(1e-12));
     CHECK(k1.gammaT == doctest::Approx(k1.gammaN * std::sqrt(0.6)).epsilon(1e-12));
     rasp::test::TempDir dir("kappa_range");

@@ -107,23 +107,30 @@ private:
     struct Column {
         std::once_flag once;
         std::array<double, kRows + 1> e{};
+        /// Rows 0..last decrease; beyond, e rises again: at large h and ζ the explicit step overshoots the
+        /// dashpot (at h = 0.4, ≈ 8 steps per contact, ζ = 7.4 rebounds with 1.45). Only 0..last is used.
+        int last = kRows;
     };
 
     double rowZeta(int k) const { return zetaMax_ * double(k) * double(k) / (double(kRows) * kRows); }
 
-    const std::array<double, kRows + 1>& column(int j) const {
+    const Column& column(int j) const {
         Column& c = cols_[j];
         std::call_once(c.once, [&] {
             for (int k = 0; k <= kRows; ++k)
                 c.e[k] = j == 0 ? clampedHertzRestitution(rowZeta(k)) : discreteClampedRestitution(rowZeta(k), j * kDh);
+            c.last = 1;
+            while (c.last < kRows && c.e[c.last + 1] < c.e[c.last]) ++c.last;
         });
-        return c.e;
+        return c;
     }
 
-    /// ζ with e_h(ζ) = e in one column (e descending in k; linear between rows).
-    double zetaFor(const std::array<double, kRows + 1>& col, double e) const {
-        if (e <= col.back()) return rowZeta(kRows);
-        const auto it = std::lower_bound(col.begin(), col.end(), e, [](double a, double b) { return a > b; });
+    /// ζ with e_h(ζ) = e in one column (e descending over rows 0..last; linear between rows). Below the
+    /// column's smallest e: the ζ that gives it, the most a step this coarse can damp.
+    double zetaFor(const Column& c, double e) const {
+        const auto& col = c.e;
+        if (e <= col[c.last]) return rowZeta(c.last);
+        const auto it = std::lower_bound(col.begin(), col.begin() + c.last + 1, e, [](double a, double b) { return a > b; });
         const int k = std::max(1, int(it - col.begin()));
         // e above row 0 (the discrete elastic contact may rebound a little below 1): no damping.
         const double w = std::clamp((col[k - 1] - e) / (col[k - 1] - col[k]), 0.0, 1.0);

@@ -24,6 +24,7 @@
 #include "sandbox/output/flow_metrics.h"
 #include "sandbox/output/plot_script.h"
 #include "sandbox/output/vtk_writer.h"
+#include "sandbox/output/world_vtk.h"
 
 namespace rasp {
 
@@ -31,11 +32,6 @@ namespace {
 
 namespace f = liggghts_files;
 
-std::string stepName(long long step) {  // as run_command.cpp names its VTK files
-    char b[32];
-    std::snprintf(b, sizeof b, "%09lld", step);
-    return b;
-}
 
 /// A member of the manifest, or an InputError naming the manifest.
 const Json& member(const Json& j, const char* key, const std::string& path) {
@@ -72,39 +68,15 @@ public:
     }
     void write(const World& w) {
         const std::string tag = stepName(w.step);
-        ParticleSnapshot p;
-        p.position = w.x;
-        p.velocity = w.v;
-        p.angularVelocity = w.omega;
-        p.radius = w.radius;
-        p.id.resize(w.size());
-        for (size_t i = 0; i < w.size(); ++i) p.id[i] = int64_t(i);
-        std::vector<double> mat(w.material.begin(), w.material.end()), clump(w.clump.begin(), w.clump.end());
-        p.extraScalars = {{"material", mat}, {"clump", clump}};
-        p.time = w.time;
+        const ParticleSnapshot p = particleSnapshot(w);
         const std::string pf = "vtk/particles_" + tag + ".vtp";
         writeParticlesVtp(out_ + "/" + pf, p);
         particles_.add(w.time, pf);
         particles_.write();
-        Aabb b;
-        for (const Vec3& x : w.x) b.extend(x);
-        const double half = b.valid() ? std::max(0.6 * (b.hi - b.lo).maxCoeff(), 10 * w.maxRadius()) : 0.05;
+        const double half = planePatchHalfSize(w);
         for (size_t k = 0; k < w.tools.size(); ++k) {
             const Tool& tool = w.tools[k];
-            MeshSnapshot m;
-            if (tool.collider) {
-                for (const Vec3& v : tool.collider->mesh().vertices) m.vertices.push_back(tool.pose.rotation * v + tool.pose.origin);
-                m.triangles = tool.collider->mesh().triangles;
-            } else {
-                const Vec3 a = tool.pose.rotation * tool.planeNormalLocal.unitOrthogonal();
-                const Vec3 n = tool.pose.rotation * tool.planeNormalLocal;
-                const Vec3 c = n.cross(a);
-                for (int q = 0; q < 4; ++q)
-                    m.vertices.push_back(tool.pose.origin + half * (((q & 1) ? 1.0 : -1.0) * a + ((q & 2) ? 1.0 : -1.0) * c));
-                m.triangles = {{0, 1, 3}, {0, 3, 2}};
-            }
-            m.velocity = rigidSurfaceVelocity(m.vertices, tool.pose.velocity, tool.pose.omega, tool.pose.axisPoint);
-            m.time = w.time;
+            const MeshSnapshot m = toolSnapshot(w, tool, half);
             const std::string tf = "vtk/tool_" + tool.def.name + "_" + tag + ".vtp";
             writeMeshVtp(out_ + "/" + tf, m);
             tools_[k].add(w.time, tf);

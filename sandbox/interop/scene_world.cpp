@@ -5,18 +5,6 @@
 
 namespace rasp {
 
-void prepareSceneBeds(Scene& scene, bool quiet) {
-    prepareBeds(
-        scene,
-        [](const std::string& scenePath, const std::string& outDir, bool resume, bool q) {
-            RunOptions r;
-            r.scenePath = scenePath;
-            r.outDir = outDir;
-            r.resume = resume;
-            r.quiet = q;
-            return runScene(r);
-        },
-        quiet);
-}
+void prepareSceneBeds(Scene& scene, bool quiet) { prepareBeds(scene, runBedScene, quiet); }
 
 }  // namespace rasp

@@ -5,10 +5,12 @@ add_library(rasp_output STATIC
   flow_metrics.cpp
   plot_script.cpp
   vtk_writer.cpp
+  world_vtk.cpp
   experiments.h
   flow_angles.h
   flow_metrics.h
   plot_script.h
   vtk_writer.h
+  world_vtk.h
 )
 target_link_libraries(rasp_output PUBLIC rasp_engine rasp_stats)

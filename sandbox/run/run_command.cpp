@@ -29,11 +29,10 @@
 #include "sandbox/engine/simulation.h"
 #include "sandbox/engine/timestep_check.h"
 #include "sandbox/output/vtk_writer.h"
+#include "sandbox/output/world_vtk.h"
 
 namespace rasp {
 
-namespace {
-/// The bed cache's runner (bed_cache.h): a bed scene is run like any other.
 int runBedScene(const std::string& scenePath, const std::string& outDir, bool resume, bool quiet) {
     RunOptions o;
     o.scenePath = scenePath;
@@ -43,14 +42,11 @@ int runBedScene(const std::string& scenePath, const std::string& outDir, bool re
     return runScene(o);
 }
 
+namespace {
+
 std::atomic<int> gStopSignal{0};
 void onSignal(int sig) { gStopSignal = sig; }
 
-std::string stepName(long long step) {
-    char b[32];
-    std::snprintf(b, sizeof b, "%09lld", step);
-    return b;
-}
 
 /// Steps between outputs for an interval in seconds (0 → never, only at the end).
 long long everySteps(double interval, double dt) {
@@ -191,50 +187,20 @@ private:
         if (w.step == lastVtkStep_) return;
         lastVtkStep_ = w.step;
         const std::string tag = stepName(w.step);
-        ParticleSnapshot p;
-        p.position = w.x;
-        p.velocity = w.v;
-        p.angularVelocity = w.omega;
-        p.radius = w.radius;
-        p.id.resize(w.size());
-        for (size_t i = 0; i < w.size(); ++i) p.id[i] = int64_t(i);
-        std::vector<double> mat(w.material.begin(), w.material.end()), clump(w.clump.begin(), w.clump.end());
-        p.extraScalars = {{"material", mat}, {"clump", clump}};
-        p.time = w.time;
+        const ParticleSnapshot p = particleSnapshot(w);
         const std::string pf = "vtk/particles_" + tag + ".vtp";
         writeParticlesVtp(out_ + "/" + pf, p);
         particlesPvd_->add(w.time, pf);
         particlesPvd_->write();
+        const double half = planePatchHalfSize(w);
         for (size_t t = 0; t < w.tools.size(); ++t) {
             const Tool& tool = w.tools[t];
-            MeshSnapshot m;
-            if (tool.collider) {
-                for (const Vec3& v : tool.collider->mesh().vertices) m.vertices.push_back(tool.pose.rotation * v + tool.pose.origin);
-                m.triangles = tool.collider->mesh().triangles;
-            } else {
-                // An infinite plane is drawn as a square patch around the particles.
-                const double half = planePatchHalfSize();
-                const Vec3 a = tool.pose.rotation * (tool.planeNormalLocal.unitOrthogonal());
-                const Vec3 n = tool.pose.rotation * tool.planeNormalLocal;
-                const Vec3 b = n.cross(a);
-                for (int c = 0; c < 4; ++c)
-                    m.vertices.push_back(tool.pose.origin + half * (((c & 1) ? 1.0 : -1.0) * a + ((c & 2) ? 1.0 : -1.0) * b));
-                m.triangles = {{0, 1, 3}, {0, 3, 2}};
-            }
-            m.velocity = rigidSurfaceVelocity(m.vertices, tool.pose.velocity, tool.pose.omega, tool.pose.axisPoint);
-            m.time = w.time;
+            const MeshSnapshot m = toolSnapshot(w, tool, half);
             const std::string tf = "vtk/tool_" + tool.def.name + "_" + tag + ".vtp";
             writeMeshVtp(out_ + "/" + tf, m);
             toolPvd_[t].add(w.time, tf);
             toolPvd_[t].write();
         }
-    }
-
-    double planePatchHalfSize() const {
-        const World& w = sim_.world();
-        Aabb b;
-        for (const Vec3& x : w.x) b.extend(x);
-        return b.valid() ? std::max(0.6 * (b.hi - b.lo).maxCoeff(), 10 * w.maxRadius()) : 0.05;
     }
 
     void truncateLoads(double t, bool keepRowsAtT) {

@@ -21,6 +21,9 @@ struct CheckOptions {
 /// and restart files into outDir. Returns the process exit code (0 ok, 130 interrupted).
 int runScene(const RunOptions& opt);
 
+/// The bed cache's runner (bed_cache.h, BedRunner): a bed scene is run like any other scene.
+int runBedScene(const std::string& scenePath, const std::string& outDir, bool resume, bool quiet);
+
 /// `sandbox check`: validates the scene, builds the world (dt checked) and prints a short report.
 int checkScene(const CheckOptions& opt);
 
